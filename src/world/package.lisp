@@ -1,0 +1,5 @@
+;;;; The world layer's package: the projection world over Bullet.
+
+(defpackage #:cram-xform.world
+  (:use #:cl)
+  (:nicknames #:btr))

@@ -1,0 +1,9 @@
+;;;; The designators layer's test package and suite.
+
+(defpackage #:cram-xform.designators.tests
+  (:use #:cl #:fiveam))
+
+(in-package #:cram-xform.designators.tests)
+
+(def-suite designators :in cram-xform.tests:cram-xform
+  :description "Tests of the designators layer.")
