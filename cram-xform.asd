@@ -32,7 +32,15 @@ Redefinitions are left alone, so that a file can be recompiled at the REPL."
   :depends-on ("alexandria")
   :pathname "src/transforms/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "conditions")
+               (:file "printing")
+               (:file "3d-vector")
+               (:file "quaternion")
+               (:file "coordinates")
+               (:file "transform")
+               (:file "pose")
+               (:file "stamped")))
 
 (defsystem "cram-xform/ffi"
   :description "CFFI bindings to the bullet-wrapper shared library."
@@ -179,7 +187,15 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/transforms")
   :pathname "tests/transforms/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "conditions")
+               (:file "printing")
+               (:file "3d-vector")
+               (:file "quaternion")
+               (:file "coordinates")
+               (:file "transform")
+               (:file "pose")
+               (:file "stamped")))
 
 (defsystem "cram-xform/tests/ffi"
   :description "Tests of the ffi layer."
