@@ -24,7 +24,9 @@ Redefinitions are left alone, so that a file can be recompiled at the REPL."
   :depends-on ("alexandria")
   :pathname "src/utilities/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "lazy-lists")
+               (:file "bindings")))
 
 (defsystem "cram-xform/transforms"
   :description "3D vectors, quaternions, transforms and poses (nickname cl-tf)."
@@ -179,7 +181,9 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/utilities")
   :pathname "tests/utilities/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "lazy-lists")
+               (:file "bindings")))
 
 (defsystem "cram-xform/tests/transforms"
   :description "Tests of the transforms layer."
