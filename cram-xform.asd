@@ -136,12 +136,27 @@ extensions, pp-plans)."
 (defsystem "cram-xform/evaluation"
   :description "Metrics, statistics, the batch runner, its store and its reports."
   :around-compile cram-xform-strict-compilation
-  :depends-on ("alexandria" "cram-xform/utilities" "cram-xform/transforms"
+  :depends-on ("alexandria" "bordeaux-threads" "cl-ppcre" "sqlite" "sb-posix"
+               "cram-xform/utilities" "cram-xform/transforms"
                "cram-xform/language" "cram-xform/reasoning" "cram-xform/plans"
                "cram-xform/transformation")
   :pathname "src/evaluation/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "statistics")
+               (:file "experiment")
+               (:file "run")
+               (:file "run-store")
+               (:file "number-text")
+               (:file "summary")
+               (:file "samples-csv")
+               (:file "summary-json")
+               (:file "report-table")
+               (:file "plots")
+               (:file "reports")
+               (:file "worker")
+               (:file "progress")
+               (:file "runner")))
 
 (defsystem "cram-xform/scenarios"
   :description "The thesis' scenarios 1 to 3 and the experiments built on them."
@@ -276,10 +291,12 @@ Prolog and rewriting its own plans with transformation rules."
 (defsystem "cram-xform/tests/evaluation"
   :description "Tests of the evaluation layer."
   :around-compile cram-xform-strict-compilation
-  :depends-on ("cram-xform/tests/core" "cram-xform/evaluation")
+  :depends-on ("cram-xform/tests/core" "cram-xform/evaluation" "cl-csv" "cl-ppcre")
   :pathname "tests/evaluation/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "random-walk-experiment")
+               (:file "statistics")))
 
 (defsystem "cram-xform/tests/scenarios"
   :description "Tests of the scenarios layer."

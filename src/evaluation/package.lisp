@@ -2,4 +2,34 @@
 
 (defpackage #:cram-xform.evaluation
   (:use #:cl)
-  (:nicknames))
+  (:nicknames)
+  (:export
+   ;; statistics
+   #:statistics-error #:mean #:variance #:standard-deviation #:percent-change
+   #:log-gamma #:regularized-incomplete-beta #:student-t-cdf
+   #:welch-test #:welch-test-t-statistic #:welch-test-degrees-of-freedom
+   #:welch-test-p-value #:welch-t-statistic #:welch-degrees-of-freedom #:welch-t-test
+   #:welch-p-value-lower #:sample-summary
+   ;; experiment
+   #:experiment-error #:experiment #:experiment-p #:make-experiment #:define-experiment
+   #:experiment-name #:experiment-variants #:experiment-seeds #:experiment-sample-function
+   #:experiment-setup-function #:experiment-setup-seed #:experiment-systems
+   #:experiment-recipe #:experiment-description
+   #:parse-shard #:shard-seeds #:experiment-samples
+   ;; run
+   #:run #:run-p #:make-run #:run-experiment-name #:run-variant #:run-seed #:run-status
+   #:run-failure #:run-wall-seconds #:run-metrics #:run-worker #:run-metric
+   #:error-run-p #:run-sample #:run-setup
+   ;; run store
+   #:run-store #:open-run-store #:close-run-store #:with-run-store #:record-run
+   #:completed-seeds #:count-runs #:stored-runs #:merge-run-stores #:run-store-path #:run-store-file
+   ;; workers and runner
+   #:worker-main #:worker-died #:worker-start-error #:runner-error
+   #:*worker-attempts* #:run-missing-samples #:run-experiment
+   ;; summary and reports
+   #:*report-metrics* #:experiment-summary #:experiment-summary-name
+   #:experiment-summary-variants #:experiment-summary-baseline #:variant-summary
+   #:variant-summary-variant #:variant-summary-runs #:variant-summary-errors
+   #:variant-summary-error-percent #:variant-statistic #:variant-comparison
+   #:summarize-experiment #:write-samples-csv #:write-summary-json #:write-markdown-report
+   #:print-report-table #:plot-error #:write-box-plots #:write-reports))

@@ -1,0 +1,22 @@
+;;;; Writing an experiment's reports: samples.csv, summary.json, report.md, box plots, the stdout table.
+
+(in-package #:cram-xform.evaluation)
+
+(defun write-reports (experiment store out &key shard (stream *standard-output*))
+  "Write the reports of EXPERIMENT's runs in STORE (those of its variants and of
+the seeds of SHARD) into the directory OUT: samples.csv, summary.json,
+report.md and a box plot PNG per plotted metric; print its table on STREAM
+(NIL: no table).  Returns the `experiment-summary'."
+  (let* ((out (uiop:ensure-directory-pathname out))
+         (runs (stored-runs store (experiment-name experiment)
+                            :variants (experiment-variants experiment)
+                            :seeds (shard-seeds (experiment-seeds experiment) shard)))
+         (summary (summarize-experiment experiment runs
+                                        :shard shard
+                                        :plots (write-box-plots experiment runs out))))
+    (write-samples-csv runs (merge-pathnames "samples.csv" out))
+    (write-summary-json (list summary) (merge-pathnames "summary.json" out))
+    (write-markdown-report (list summary) (merge-pathnames "report.md" out))
+    (when stream
+      (print-report-table summary stream))
+    summary))
