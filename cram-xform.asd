@@ -53,7 +53,10 @@ Redefinitions are left alone, so that a file can be recompiled at the REPL."
   :components ((:file "package")
                (:file "library")
                (:file "status")
-               (:file "bindings")))
+               (:file "bindings")
+               ;; URDF and kinematics
+               (:file "kinematic-model")
+               (:file "urdf-description")))
 
 (defsystem "cram-xform/world"
   :description "The projection world over Bullet: objects, URDF robots, queries,
@@ -222,7 +225,10 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/ffi")
   :pathname "tests/ffi/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               ;; URDF and kinematics
+               (:file "urdf-description")
+               (:file "kinematic-model")))
 
 (defsystem "cram-xform/tests/world"
   :description "Tests of the world layer."
