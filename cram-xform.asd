@@ -54,6 +54,12 @@ Redefinitions are left alone, so that a file can be recompiled at the REPL."
                (:file "library")
                (:file "status")
                (:file "bindings")
+               ;; physics and rendering
+               (:file "foreign-resources")
+               (:file "physics-worlds")
+               (:file "physics-bodies")
+               (:file "physics-queries")
+               (:file "rendering")
                ;; URDF and kinematics
                (:file "kinematic-model")
                (:file "urdf-description")))

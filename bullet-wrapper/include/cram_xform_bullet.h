@@ -52,9 +52,287 @@ CXB_API int32_t cxb_api_version(void);
 CXB_API cxb_status cxb_live_object_count(int64_t *out_count);
 
 /* ---- physics: worlds, shapes, bodies, queries (physics owner) ---- */
+/* A world (handle kind world) is a Bullet dynamics world; it owns its bodies,
+ * and destroying it frees them (their handles are refused afterwards).
+ * Shapes (kind shape) and meshes (kind mesh) belong to no world: one shape may
+ * be used by many bodies of many worlds, and destroying a shape's handle only
+ * drops that handle; bodies keep the shape they were made with.
+ * Bodies are kept in the order they were created; the simulation visits them
+ * in that order after cxb_world_reset_simulation, so a world restored to a
+ * state and reset simulates exactly as it did from that state before. */
+
+/* Body kinds. */
+enum cxb_body_kind {
+  CXB_BODY_STATIC = 0,    /* never moves in the simulation; mass ignored */
+  CXB_BODY_DYNAMIC = 1,   /* moved by the simulation; mass > 0 */
+  CXB_BODY_KINEMATIC = 2  /* moved only by setting its pose; pushes dynamic bodies */
+};
+
+/* Activation states, as Bullet's. */
+enum cxb_activation_state {
+  CXB_ACTIVE = 1,
+  CXB_SLEEPING = 2,
+  CXB_WANTS_DEACTIVATION = 3,
+  CXB_ALWAYS_ACTIVE = 4,     /* never falls asleep */
+  CXB_SIMULATION_DISABLED = 5
+};
+
+/* Default collision groups and masks, as Bullet's: a dynamic body is in group
+ * 1 with mask -1 (all); static and kinematic bodies are in group 2 with mask
+ * -1 ^ 2, so that they never collide with each other in the simulation.
+ * Groups and masks filter the simulation and cxb_world_contacts; the other
+ * queries see every body whose group and mask are both nonzero. */
+#define CXB_DEFAULT_GROUP 1
+#define CXB_STATIC_GROUP 2
+#define CXB_ALL_GROUPS (-1)
+
+/* One contact point between two bodies.  DISTANCE is negative for
+ * penetration (its depth), zero for touching, positive for a gap (closest
+ * points); NORMAL_ON_B points from B towards A. */
+typedef struct cxb_contact {
+  cxb_handle body_a;
+  cxb_handle body_b;
+  double position_a[3];    /* on A's surface, world frame */
+  double position_b[3];    /* on B's surface, world frame */
+  double normal_on_b[3];
+  double distance;
+} cxb_contact;
+
+/* The first hit of a ray; BODY is 0 when the ray hit nothing (the other
+ * fields are then 0 and FRACTION is 1). */
+typedef struct cxb_ray_hit {
+  cxb_handle body;
+  double position[3];
+  double normal[3];
+  double fraction;         /* 0 at the ray's start, 1 at its end */
+} cxb_ray_hit;
+
+/* A body's state as cxb_bodies_get_states writes it: its transform as Bullet
+ * holds it (origin x y z, then the 3x3 rotation matrix row by row), linear
+ * and angular velocity, activation state and deactivation time.  Setting a
+ * state back restores the transform bit for bit. */
+#define CXB_BODY_STATE_DOUBLES 20
+
+/* worlds (physics_worlds.cpp) */
+
+/* A new world with gravity 0 0 -9.81. */
+CXB_API cxb_status cxb_world_create(cxb_handle *out_world);
+/* Frees WORLD and every body in it. */
+CXB_API cxb_status cxb_world_destroy(cxb_handle world);
+CXB_API cxb_status cxb_world_set_gravity(cxb_handle world, const double *gravity);
+CXB_API cxb_status cxb_world_get_gravity(cxb_handle world, double *out_gravity);
+/* STEPS simulation steps of TIME_STEP seconds each (TIME_STEP > 0, STEPS >= 0). */
+CXB_API cxb_status cxb_world_step(cxb_handle world, double time_step, int32_t steps);
+/* How many bodies WORLD holds, and (OUT_BODIES, room for CAPACITY; may be NULL
+ * with CAPACITY 0) their handles in creation order. */
+CXB_API cxb_status cxb_world_bodies(cxb_handle world, int32_t capacity, cxb_handle *out_bodies,
+                                    int32_t *out_count);
+/* Forgets what the simulation remembers between steps (contact caches, the
+ * broadphase's history, the solver's state) and puts the bodies back in
+ * creation order, so that the next steps depend only on the bodies' states. */
+CXB_API cxb_status cxb_world_reset_simulation(cxb_handle world);
+
+/* shapes (physics_shapes.cpp); every size in metres, every axis the local z */
+
+CXB_API cxb_status cxb_shape_create_box(const double *half_extents, cxb_handle *out_shape);
+CXB_API cxb_status cxb_shape_create_sphere(double radius, cxb_handle *out_shape);
+/* A cylinder of RADIUS and LENGTH centred on its origin. */
+CXB_API cxb_status cxb_shape_create_cylinder(double radius, double length, cxb_handle *out_shape);
+/* A capsule: a cylinder of RADIUS and LENGTH with half spheres on its ends. */
+CXB_API cxb_status cxb_shape_create_capsule(double radius, double length, cxb_handle *out_shape);
+/* The plane of points p with NORMAL . p = CONSTANT (for static bodies only). */
+CXB_API cxb_status cxb_shape_create_plane(const double *normal, double constant,
+                                          cxb_handle *out_shape);
+/* The convex hull of COUNT points (3 * COUNT doubles), COUNT >= 1. */
+CXB_API cxb_status cxb_shape_create_convex_hull(const double *points, int32_t count,
+                                                cxb_handle *out_shape);
+/* An empty compound; children are added with cxb_shape_compound_add. */
+CXB_API cxb_status cxb_shape_create_compound(cxb_handle *out_shape);
+/* Adds CHILD (not a plane, not a compound containing COMPOUND) to COMPOUND at
+ * POSE in COMPOUND's frame.  A compound used by a body is refused. */
+CXB_API cxb_status cxb_shape_compound_add(cxb_handle compound, cxb_handle child,
+                                          const double *pose);
+/* The shape's bounding box at POSE: min x y z, max x y z (6 doubles). */
+CXB_API cxb_status cxb_shape_get_aabb(cxb_handle shape, const double *pose, double *out_aabb);
+CXB_API cxb_status cxb_shape_destroy(cxb_handle shape);
+
+/* meshes (mesh_loading.cpp), loaded through assimp */
+
+/* Loads every triangle of the mesh file PATH (STL, DAE, OBJ ...; node
+ * transforms applied, up-axis conversions ignored), each vertex multiplied by
+ * SCALE (3 doubles; NULL for 1 1 1).  CXB_FILE_ERROR names PATH when there is
+ * no such file, CXB_PARSE_ERROR when assimp cannot read it or it has no
+ * triangles. */
+CXB_API cxb_status cxb_mesh_load(const char *path, const double *scale, cxb_handle *out_mesh);
+CXB_API cxb_status cxb_mesh_destroy(cxb_handle mesh);
+CXB_API cxb_status cxb_mesh_counts(cxb_handle mesh, int32_t *out_vertex_count,
+                                   int32_t *out_triangle_count);
+/* The vertices (3 * vertex_count doubles) and the triangles' vertex indices
+ * (3 * triangle_count); either pointer may be NULL. */
+CXB_API cxb_status cxb_mesh_data(cxb_handle mesh, double *out_vertices, int32_t *out_indices);
+/* The mesh's bounding box: min x y z, max x y z. */
+CXB_API cxb_status cxb_mesh_get_aabb(cxb_handle mesh, double *out_aabb);
+/* A triangle mesh shape of MESH (for static and kinematic bodies). */
+CXB_API cxb_status cxb_shape_create_triangle_mesh(cxb_handle mesh, cxb_handle *out_shape);
+/* The convex hull of MESH's vertices (the hull's own vertices only). */
+CXB_API cxb_status cxb_shape_create_mesh_hull(cxb_handle mesh, cxb_handle *out_shape);
+
+/* bodies (physics_bodies.cpp) */
+
+/* A new body of SHAPE in WORLD, of KIND (enum cxb_body_kind) and MASS (kg,
+ * > 0 for dynamic bodies; the inertia comes from the shape), at POSE.  Planes
+ * and triangle meshes only make static or kinematic bodies. */
+CXB_API cxb_status cxb_body_create(cxb_handle world, cxb_handle shape, int32_t kind, double mass,
+                                   const double *pose, cxb_handle *out_body);
+/* Removes BODY from its world and frees it. */
+CXB_API cxb_status cxb_body_destroy(cxb_handle body);
+CXB_API cxb_status cxb_body_get_world(cxb_handle body, cxb_handle *out_world);
+CXB_API cxb_status cxb_body_get_pose(cxb_handle body, double *out_pose);
+/* Teleports BODY to POSE (its bounding box follows at once) and wakes it. */
+CXB_API cxb_status cxb_body_set_pose(cxb_handle body, const double *pose);
+/* The poses of COUNT bodies (7 * COUNT doubles), and setting them. */
+CXB_API cxb_status cxb_bodies_get_poses(int32_t count, const cxb_handle *bodies, double *out_poses);
+CXB_API cxb_status cxb_bodies_set_poses(int32_t count, const cxb_handle *bodies, const double *poses);
+/* The states of COUNT bodies (CXB_BODY_STATE_DOUBLES each), and setting them. */
+CXB_API cxb_status cxb_bodies_get_states(int32_t count, const cxb_handle *bodies,
+                                         double *out_states);
+CXB_API cxb_status cxb_bodies_set_states(int32_t count, const cxb_handle *bodies,
+                                         const double *states);
+/* Linear velocity x y z, then angular velocity x y z (6 doubles). */
+CXB_API cxb_status cxb_body_get_velocity(cxb_handle body, double *out_velocity);
+CXB_API cxb_status cxb_body_set_velocity(cxb_handle body, const double *velocity);
+CXB_API cxb_status cxb_body_get_kind(cxb_handle body, int32_t *out_kind);
+/* Makes BODY static, dynamic or kinematic, keeping its mass and pose; its
+ * collision group and mask become the new kind's defaults unless they were set. */
+CXB_API cxb_status cxb_body_set_kind(cxb_handle body, int32_t kind);
+CXB_API cxb_status cxb_body_get_mass(cxb_handle body, double *out_mass);
+CXB_API cxb_status cxb_body_set_mass(cxb_handle body, double mass);
+/* Friction, rolling friction and restitution (Bullet's defaults: 0.5 0 0). */
+CXB_API cxb_status cxb_body_set_material(cxb_handle body, double friction,
+                                         double rolling_friction, double restitution);
+CXB_API cxb_status cxb_body_get_activation(cxb_handle body, int32_t *out_state);
+/* Sets the activation state (enum cxb_activation_state); CXB_ACTIVE also
+ * restarts the body's deactivation timer. */
+CXB_API cxb_status cxb_body_set_activation(cxb_handle body, int32_t state);
+CXB_API cxb_status cxb_body_get_collision_filter(cxb_handle body, int32_t *out_group,
+                                                 int32_t *out_mask);
+CXB_API cxb_status cxb_body_set_collision_filter(cxb_handle body, int32_t group, int32_t mask);
+/* The body's bounding box: min x y z, max x y z (6 doubles), and those of
+ * COUNT bodies (6 * COUNT doubles). */
+CXB_API cxb_status cxb_body_get_aabb(cxb_handle body, double *out_aabb);
+CXB_API cxb_status cxb_bodies_get_aabbs(int32_t count, const cxb_handle *bodies, double *out_aabbs);
+
+/* queries (physics_queries.cpp).  They see the bodies' poses as last set or
+ * simulated; none of them changes the world. */
+
+/* The contact points of BODY with every other body at a distance below
+ * MAX_DISTANCE (0: touching or penetrating).  At most CAPACITY are written to
+ * OUT_CONTACTS (BODY is body_a); *OUT_COUNT receives how many there are, which
+ * may exceed CAPACITY (call again with more room). */
+CXB_API cxb_status cxb_body_contacts(cxb_handle body, double max_distance, int32_t capacity,
+                                     cxb_contact *out_contacts, int32_t *out_count);
+/* The same between BODY_A and BODY_B only; with MAX_DISTANCE > 0 these are the
+ * closest points of the two when nearer than MAX_DISTANCE. */
+CXB_API cxb_status cxb_body_pair_contacts(cxb_handle body_a, cxb_handle body_b,
+                                          double max_distance, int32_t capacity,
+                                          cxb_contact *out_contacts, int32_t *out_count);
+/* The closest points of BODY_A and BODY_B if nearer than MAX_DISTANCE:
+ * *OUT_FOUND is 1 and *OUT_CONTACT the deepest or nearest point, else 0. */
+CXB_API cxb_status cxb_body_closest_points(cxb_handle body_a, cxb_handle body_b,
+                                           double max_distance, cxb_contact *out_contact,
+                                           int32_t *out_found);
+/* The contact points of all pairs of bodies the simulation considers
+ * (collision groups and masks apply) nearer than MAX_DISTANCE, after updating
+ * them for the current poses.  CAPACITY and *OUT_COUNT as for cxb_body_contacts. */
+CXB_API cxb_status cxb_world_contacts(cxb_handle world, double max_distance, int32_t capacity,
+                                      cxb_contact *out_contacts, int32_t *out_count);
+/* Batched contact tests: OUT_IN_CONTACT[i] is 1 when BODIES[i] has a contact
+ * nearer than MARGIN with any other body, else 0. */
+CXB_API cxb_status cxb_bodies_contact_test(int32_t count, const cxb_handle *bodies, double margin,
+                                           int32_t *out_in_contact);
+/* Batched pairwise tests: OUT_IN_CONTACT[i] is 1 when BODIES_A[i] and
+ * BODIES_B[i] are nearer than MARGIN, else 0. */
+CXB_API cxb_status cxb_body_pairs_contact_test(int32_t count, const cxb_handle *bodies_a,
+                                               const cxb_handle *bodies_b, double margin,
+                                               int32_t *out_in_contact);
+/* The distinct bodies each of COUNT BODIES touches (nearer than MARGIN), as
+ * pairs (body i, other): OUT_PAIRS receives at most CAPACITY pairs (2 handles
+ * each), *OUT_COUNT how many there are. */
+CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, double margin,
+                                       int32_t capacity, cxb_handle *out_pairs,
+                                       int32_t *out_count);
+/* The first body the ray FROM -> TO (3 doubles each) hits. */
+CXB_API cxb_status cxb_world_ray_test(cxb_handle world, const double *from, const double *to,
+                                      cxb_ray_hit *out_hit);
+/* COUNT rays in one call: ray i runs from RAYS[6i..6i+2] to RAYS[6i+3..6i+5]. */
+CXB_API cxb_status cxb_world_ray_test_batch(cxb_handle world, int32_t count, const double *rays,
+                                            cxb_ray_hit *out_hits);
 /* ---- end of physics ---- */
 
 /* ---- rendering (physics owner) ---- */
+/* A renderer (handle kind renderer) draws the bodies of a world, as their
+ * collision shapes, off-screen through OSMesa (no display needed) into images
+ * of its own size.  A CAMERA is CXB_CAMERA_DOUBLES doubles: its pose (7), the
+ * vertical field of view (rad), the near and the far clipping distance (m);
+ * it looks along its pose's +x axis with +z up (+y is the image's left).
+ * Images are row-major from the top-left pixel.  Bodies outside the camera's
+ * view are not drawn.  For rendering, each body carries an object id (0 ..
+ * 2^24-1, default 0), a colour and a visible flag; a segmentation image holds
+ * per pixel the object id of the body seen there, 0 where no body is.  A
+ * renderer is used by one thread at a time (calls on it are serialised). */
+
+#define CXB_CAMERA_DOUBLES 10
+
+/* The images a render makes (bits of OUTPUTS). */
+enum cxb_render_output {
+  CXB_RENDER_RGB = 1,          /* 3 bytes per pixel, lit colours */
+  CXB_RENDER_DEPTH = 2,        /* a float per pixel: metres along the view axis, 0: nothing */
+  CXB_RENDER_SEGMENTATION = 4  /* an int32 per pixel: the object id seen */
+};
+
+typedef struct cxb_visibility {
+  int64_t visible_pixels;  /* the object's pixels in the whole scene seen by the camera */
+  int64_t object_pixels;   /* the object's pixels with nothing else drawn: as the camera
+                              sees it when it lies inside the image, else the larger of
+                              that and the view from the camera's position looking at
+                              the centre of the object's bounding box */
+  int32_t occluder_count;  /* distinct object ids drawn over the object (all, even
+                              beyond the capacity given) */
+  int32_t reserved;        /* 0 */
+} cxb_visibility;
+
+CXB_API cxb_status cxb_body_set_object_id(cxb_handle body, int32_t object_id);
+CXB_API cxb_status cxb_body_get_object_id(cxb_handle body, int32_t *out_object_id);
+/* RGBA, each in 0..1 (default 0.6 0.6 0.6 1). */
+CXB_API cxb_status cxb_body_set_color(cxb_handle body, const double *rgba);
+/* 0: the body is never drawn (it still collides); 1: drawn (the default). */
+CXB_API cxb_status cxb_body_set_visible(cxb_handle body, int32_t visible);
+
+/* A new renderer of images WIDTH x HEIGHT pixels (1 .. 4096 each). */
+CXB_API cxb_status cxb_renderer_create(int32_t width, int32_t height, cxb_handle *out_renderer);
+CXB_API cxb_status cxb_renderer_destroy(cxb_handle renderer);
+CXB_API cxb_status cxb_renderer_size(cxb_handle renderer, int32_t *out_width, int32_t *out_height);
+/* Renders WORLD from CAMERA into the images OUTPUTS names (enum
+ * cxb_render_output bits); ONLY_OBJECT_ID > 0 draws only the bodies with that
+ * object id, 0 draws every visible body. */
+CXB_API cxb_status cxb_renderer_render(cxb_handle renderer, cxb_handle world, const double *camera,
+                                       int32_t outputs, int32_t only_object_id);
+/* The images of the last render (width * height pixels each);
+ * CXB_INVALID_ARGUMENT when the last render did not make that image. */
+CXB_API cxb_status cxb_renderer_read_rgb(cxb_handle renderer, uint8_t *out_rgb);
+CXB_API cxb_status cxb_renderer_read_depth(cxb_handle renderer, float *out_depth);
+CXB_API cxb_status cxb_renderer_read_segmentation(cxb_handle renderer, int32_t *out_segmentation);
+/* How many bodies and triangles the last render drew (over all its passes). */
+CXB_API cxb_status cxb_renderer_statistics(cxb_handle renderer, int32_t *out_bodies,
+                                           int64_t *out_triangles);
+/* How much of the object with id OBJECT_ID (> 0) CAMERA sees in WORLD, by
+ * rendering segmentations; the ids of the objects occluding it go to
+ * OUT_OCCLUDERS (room for CAPACITY; may be NULL with CAPACITY 0).  An object
+ * with no visible body has 0 object pixels. */
+CXB_API cxb_status cxb_renderer_object_visibility(cxb_handle renderer, cxb_handle world,
+                                                  const double *camera, int32_t object_id,
+                                                  int32_t capacity, int32_t *out_occluders,
+                                                  cxb_visibility *out_visibility);
 /* ---- end of rendering ---- */
 
 /* ---- URDF models (model owner) ---- */

@@ -14,6 +14,42 @@
    #:invalid-handle-error
    #:check-status
    #:live-object-count
+   ;; physics and rendering
+   ;; bindings.lisp
+   #:+body-state-doubles+ #:+camera-doubles+
+   ;; foreign-resources.lisp
+   #:foreign-resource #:foreign-resource-handle #:foreign-resource-alive-p
+   ;; physics-worlds.lisp
+   #:double-array #:make-double-array #:to-double-array
+   #:physics-world #:physics-world-p #:physics-world-handle #:make-physics-world
+   #:destroy-physics-world #:with-physics-world #:physics-world-gravity #:step-physics-world
+   #:physics-world-bodies #:reset-physics-simulation
+   #:collision-shape #:collision-shape-p #:collision-shape-handle #:collision-shape-kind
+   #:destroy-shape #:make-box-shape #:make-sphere-shape #:make-cylinder-shape
+   #:make-capsule-shape #:make-plane-shape #:make-convex-hull-shape #:make-compound-shape
+   #:compound-shape-add #:shape-aabb
+   #:triangle-mesh #:triangle-mesh-p #:triangle-mesh-handle #:triangle-mesh-path
+   #:mesh-file-error #:mesh-file-error-path #:load-triangle-mesh #:destroy-triangle-mesh
+   #:triangle-mesh-counts #:triangle-mesh-vertices #:triangle-mesh-aabb
+   #:make-triangle-mesh-shape #:make-mesh-hull-shape
+   ;; physics-bodies.lisp
+   #:body-handle-array #:make-rigid-body #:destroy-rigid-body #:body-pose #:bodies-poses
+   #:set-bodies-poses #:bodies-states #:set-bodies-states #:body-velocity #:body-kind
+   #:body-mass #:set-body-material #:body-activation #:body-collision-filter
+   #:set-body-collision-filter #:body-aabb #:bodies-aabbs #:body-world-handle
+   ;; physics-queries.lisp
+   #:contact-point #:contact-point-p #:contact-point-body-a #:contact-point-body-b
+   #:contact-point-position-a #:contact-point-position-b #:contact-point-normal-on-b
+   #:contact-point-distance #:body-contacts #:body-pair-contacts #:body-closest-points
+   #:world-contacts #:contact-flags #:bodies-contact-test #:body-pairs-contact-test
+   #:bodies-touching
+   #:ray-hit #:ray-hit-p #:ray-hit-body #:ray-hit-position #:ray-hit-normal #:ray-hit-fraction
+   #:ray-test #:ray-test-batch
+   ;; rendering.lisp
+   #:camera-array #:set-body-object-id #:body-object-id #:set-body-color #:set-body-visible
+   #:renderer #:renderer-p #:renderer-handle #:renderer-width #:renderer-height
+   #:make-renderer #:destroy-renderer #:with-renderer #:render-view #:renderer-rgb
+   #:renderer-depth #:renderer-segmentation #:renderer-statistics #:object-visibility-counts
    ;; URDF and kinematics
    #:double-vector
    ;; kinematic-model.lisp
