@@ -81,7 +81,23 @@ rendering (nickname btr)."
   :depends-on ("alexandria" "bordeaux-threads" "cram-xform/utilities")
   :pathname "src/language/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "clocks")
+               (:file "task-tree")
+               (:file "observers")
+               (:file "failures")
+               (:file "execution")
+               (:file "failure-handling")
+               (:file "cram-functions")
+               (:file "top-level")
+               (:file "plan-macros")
+               (:file "code-replacement")
+               (:file "tree-edits")
+               (:file "common-failures")
+               (:file "perform")
+               (:file "trace-file")
+               (:file "dot-export")
+               (:file "outline")))
 
 (defsystem "cram-xform/prolog"
   :description "The embedded Prolog: unification, the prover, fact groups,
@@ -250,7 +266,23 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/language")
   :pathname "tests/language/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "perform")
+               (:file "tree-edits")
+               (:file "failure-handling")
+               (:file "trace-file")
+               (:file "clocks")
+               (:file "task-tree")
+               (:file "observers")
+               (:file "failures")
+               (:file "execution")
+               (:file "cram-functions")
+               (:file "top-level")
+               (:file "plan-macros")
+               (:file "code-replacement")
+               (:file "common-failures")
+               (:file "dot-export")
+               (:file "outline")))
 
 (defsystem "cram-xform/tests/prolog"
   :description "Tests of the prolog layer."

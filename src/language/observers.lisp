@@ -1,0 +1,71 @@
+;;;; Task tree observers: functions told of every change of a tree, so that indexes stay current.
+
+(in-package #:cram-xform.language)
+
+;;; An observer is a function of two arguments, an event and a node, called in
+;;; the thread that changed the tree, right when the change happens:
+;;;
+;;;   :node-added          NODE joined the tree (a call reached it for the first time)
+;;;   :status-changed      NODE's status changed (read it with task-tree-node-status)
+;;;   :code-replaced       NODE got a new code replacement
+;;;   :replacement-removed NODE lost one of its code replacements
+;;;   :node-inserted       NODE was inserted by a structural edit (it is in place)
+;;;   :node-removed        NODE and its subtree are about to leave the tree (still in place)
+;;;   :node-moving         NODE and its subtree are about to move (still at the old place)
+;;;   :node-moved          NODE and its subtree have moved (now at the new place)
+;;;   :run-started         the root NODE's top-level plan starts a run
+;;;   :run-finished        the root NODE's top-level plan ended a run
+;;;   :tree-removed        the root NODE's tree was removed from the named trees
+;;;
+;;; The lists are replaced, never modified, so that notifying reads them
+;;; without a lock while another thread adds an observer.
+
+(defvar *task-tree-observers* '()
+  "The observers called on every change of every task tree.")
+
+(defvar *observer-lock* (sb-thread:make-mutex :name "task tree observers")
+  "Serialises changes of the observer lists.")
+
+(defun add-task-tree-observer (observer &optional task-tree)
+  "Register OBSERVER, a function of an event and a node, on TASK-TREE, or on
+every task tree when TASK-TREE is NIL.  Returns OBSERVER."
+  (sb-thread:with-mutex (*observer-lock*)
+    (if task-tree
+        (setf (task-tree-observers task-tree)
+              (append (remove observer (task-tree-observers task-tree)) (list observer)))
+        (setf *task-tree-observers*
+              (append (remove observer *task-tree-observers*) (list observer)))))
+  observer)
+
+(defun remove-task-tree-observer (observer &optional task-tree)
+  "Unregister OBSERVER from TASK-TREE, or from the global observers when
+TASK-TREE is NIL."
+  (sb-thread:with-mutex (*observer-lock*)
+    (if task-tree
+        (setf (task-tree-observers task-tree) (remove observer (task-tree-observers task-tree)))
+        (setf *task-tree-observers* (remove observer *task-tree-observers*))))
+  observer)
+
+(defmacro with-task-tree-observer ((observer &optional task-tree) &body body)
+  "Run BODY with OBSERVER registered on TASK-TREE (or globally), and
+unregistered afterwards."
+  (alexandria:once-only (observer task-tree)
+    `(progn
+       (add-task-tree-observer ,observer ,task-tree)
+       (unwind-protect (progn ,@body)
+         (remove-task-tree-observer ,observer ,task-tree)))))
+
+(defun call-observers (task-tree event node)
+  "Tell TASK-TREE's observers, then the global ones, of EVENT on NODE."
+  (when task-tree
+    (dolist (observer (task-tree-observers task-tree))
+      (funcall observer event node)))
+  (dolist (observer *task-tree-observers*)
+    (funcall observer event node)))
+
+(defmacro notify (task-tree event node)
+  "Tell the observers of TASK-TREE of EVENT on NODE, at the cost of two reads
+when nobody observes."
+  (alexandria:once-only (task-tree)
+    `(when (or *task-tree-observers* (and ,task-tree (task-tree-observers ,task-tree)))
+       (call-observers ,task-tree ,event ,node))))

@@ -1,0 +1,93 @@
+;;;; Tests of task tree observers: the events of a run, of code replacement and of edits.
+
+(in-package #:cram-xform.language.tests)
+
+(in-suite language)
+
+(defun recording-observer (log)
+  "An observer that pushes (event path-part status) onto the car of LOG."
+  (lambda (event node)
+    (push (list event (cpl:task-tree-node-path-part node) (cpl:task-tree-node-status node))
+          (car log))))
+
+(defun logged (log)
+  "The entries of LOG in the order they happened."
+  (reverse (car log)))
+
+(test a-run-tells-each-node-added-and-each-status
+  (let* ((tree (fresh-tree 'detect-with-retries))
+         (log (list '()))
+         (goal (cpl:make-path-part exe:*perform-form* 1)))
+    (cpl:with-task-tree-observer ((recording-observer log) tree)
+      (with-performing () (detect-with-retries 0)))
+    (is (equal `((:run-started nil :running)
+                 (:node-added (cpl:top-level detect-with-retries) :created)
+                 (:status-changed (cpl:top-level detect-with-retries) :running)
+                 (:node-added ,goal :created)
+                 (:status-changed ,goal :running)
+                 (:status-changed ,goal :succeeded)
+                 (:status-changed (cpl:top-level detect-with-retries) :succeeded)
+                 (:run-finished nil :succeeded))
+               (logged log)))
+    (setf (car log) '())
+    (cpl:with-task-tree-observer ((recording-observer log) tree)
+      (with-performing () (detect-with-retries 0)))
+    (is (equal `((:status-changed (cpl:top-level detect-with-retries) :created)
+                 (:status-changed (cpl:top-level detect-with-retries) :running))
+               (subseq (logged log) 1 3)))
+    (is (notany (lambda (entry) (eq :node-added (first entry))) (logged log)))))
+
+(test replacements-and-edits-are-told
+  (let* ((tree (fresh-tree 'transport-all))
+         (log (list '())))
+    (with-performing () (transport-all '(:cup :milk)))
+    (cpl:with-task-tree-observer ((recording-observer log) tree)
+      (cpl:replace-task-code '(x) (constantly nil) (transport-node 0))
+      (cpl:remove-task-code-replacement (transport-node 0))
+      (let ((tray (exe:insert-perform-node (action :fetching :tray) (transport-node 0))))
+        (cpl:move-task-node tray (transport-node 1))
+        (cpl:remove-task-node tray)))
+    (let ((goal-3 (cpl:make-path-part exe:*perform-form* 3)))
+      (is (equal `((:code-replaced (transport) :succeeded)
+                   (:replacement-removed (transport) :succeeded)
+                   (:node-inserted ,goal-3 :created)
+                   (:node-moving ,goal-3 :created)
+                   (:node-moved ,goal-3 :created)
+                   (:node-removed ,goal-3 :created))
+                 (logged log))))))
+
+(test a-removed-node-is-still-in-place-when-its-removal-is-told
+  (let* ((tree (fresh-tree 'transport-all))
+         (paths '()))
+    (with-performing () (transport-all '(:cup)))
+    (cpl:with-task-tree-observer ((lambda (event node)
+                                    (when (member event '(:node-removed :node-moving :node-moved))
+                                      (push (cpl:task-tree-node-path node) paths)))
+                                  tree)
+      (cpl:move-task-node (transport-step 0 1) (top-level-node 'transport-all))
+      (cpl:remove-task-node (transport-step 0 0)))
+    (let ((goal-1 (cpl:make-path-part exe:*perform-form* 1))
+          (goal-2 (cpl:make-path-part exe:*perform-form* 2)))
+      (is (equal `((,goal-2 (transport) (cpl:top-level transport-all))
+                   (,goal-2 (cpl:top-level transport-all))
+                   (,goal-1 (transport) (cpl:top-level transport-all)))
+                 (reverse paths))))))
+
+(test global-observers-see-every-tree-until-removed
+  (let ((trees '()))
+    (flet ((observer (event node)
+             (when (eq event :run-started)
+               (push (cpl:task-tree-name node) trees))))
+      (cpl:with-task-tree-observer (#'observer)
+        (with-performing ()
+          (three-transports)
+          (transport-all '(:cup))))
+      (with-performing () (three-transports)))
+    (is (equal '(transport-all three-transports) trees))))
+
+(test removing-a-tree-is-told
+  (let* ((tree (fresh-tree 'three-transports))
+         (log (list '())))
+    (cpl:add-task-tree-observer (recording-observer log) tree)
+    (cpl:remove-top-level-task-tree 'three-transports)
+    (is (equal '((:tree-removed nil :created)) (logged log)))))
