@@ -566,8 +566,10 @@ enum cxb_ik_outcome {
   CXB_IK_SOLVED = 0,        /* within both tolerances and the joint limits */
   CXB_IK_OUT_OF_REACH = 1,  /* the goal position is farther from the chain's first
                                joint than the chain can stretch; nothing tried */
-  CXB_IK_JOINT_LIMITS = 2,  /* every attempt stalled with joints held at their limits */
-  CXB_IK_NOT_CONVERGED = 3  /* every attempt ran out of iterations or stalled */
+  CXB_IK_JOINT_LIMITS = 2,  /* no attempt solved, and the best one stalled with joints
+                               held at their limits */
+  CXB_IK_NOT_CONVERGED = 3  /* no attempt solved, and the best one ran out of iterations
+                               or stalled with no joint at a limit */
 };
 
 typedef struct cxb_ik_options {
@@ -590,7 +592,10 @@ typedef struct cxb_ik_result {
 /* Inverse kinematics of chain CHAIN: chain positions that put the tip at GOAL
  * (a pose relative to the chain's base), by Levenberg-Marquardt within the
  * limits starting from SEED (COUNT chain positions; clamped first), then from
- * random configurations drawn within the limits.  OUT_POSITIONS (COUNT values)
+ * random configurations drawn within the limits (continuous joints in -pi..pi).
+ * Joints at a limit that a step would push past it are held for that step; an
+ * attempt that does not halve its squared error within 3 iterations is
+ * abandoned for the next one.  OUT_POSITIONS (COUNT values)
  * always receives the best configuration found, within the limits, with each
  * continuous joint's value the one nearest its seed value; *OUT_RESULT says
  * whether it solved.  A failed solve is CXB_OK with outcome != CXB_IK_SOLVED;

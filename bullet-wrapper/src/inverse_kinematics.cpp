@@ -16,11 +16,15 @@ typedef Eigen::Matrix<double, 6, 6> Matrix6d;
 const int default_max_iterations = 100;
 const double default_tolerance = 1e-5;
 const double initial_damping = 1e-3;
+const double damping_down = 0.25;
+const double damping_up = 8.0;
 const double smallest_damping = 1e-9;
 const double largest_damping = 1e4;
-// An attempt that does not halve its error within this many iterations is
-// stuck: a restart from elsewhere is cheaper than crawling on.
-const int progress_window = 12;
+// An attempt that does not halve its cost within this many iterations is
+// stuck (nearly always against a joint limit): a restart from elsewhere is
+// cheaper than crawling on.
+const int progress_window = 3;
+const double progress_factor = 0.5;
 
 // Deterministic random numbers for the restarts (splitmix64).
 struct Random {
@@ -71,7 +75,7 @@ class Solver {
         max_iterations_(max_iterations),
         trial_(count_),
         step_(count_),
-        held_(count_) {}
+        held_(Eigen::Matrix<int, Eigen::Dynamic, 1>::Zero(count_)) {}
 
   // One Levenberg-Marquardt descent from Q (within the limits), leaving the
   // best configuration it reached in Q.
@@ -94,11 +98,15 @@ class Solver {
       }
       if (iteration >= max_iterations_) return result;
       if (iteration - window_start >= progress_window) {
-        if (cost > 0.25 * window_start_cost) return result;
+        if (cost > progress_factor * window_start_cost) {
+          result.held_at_limits = held_.any();
+          return result;
+        }
         window_start = iteration;
         window_start_cost = cost;
       }
       chain_jacobian(chain_, state_, jacobian_);
+      begin_iteration();
       bool improved = false;
       while (!improved) {
         solve_step(q, error, damping);
@@ -113,9 +121,9 @@ class Solver {
           std::swap(state_, trial_state_);
           error = trial_error;
           cost = trial_cost;
-          damping = std::max(smallest_damping, damping * 0.25);
+          damping = std::max(smallest_damping, damping * damping_down);
         } else {
-          damping *= 8.0;
+          damping *= damping_up;
           if (damping > largest_damping) {
             result.held_at_limits = held_.any();
             return result;
@@ -138,21 +146,33 @@ class Solver {
     for (int i = 0; i < count_; ++i) q[i] = std::min(chain_.upper[i], std::max(chain_.lower[i], q[i]));
   }
 
+  // Starts a new iteration: the normal matrix J J^T of the new Jacobian, no
+  // joint held yet.
+  void begin_iteration() {
+    held_.setZero();
+    normal_.setZero();
+    for (int i = 0; i < count_; ++i) add_column_outer_product(i, 1.0);
+  }
+
   // The damped least-squares step for ERROR, with the joints that sit at a
   // limit and would be pushed past it held still (their columns removed).
+  // Within one iteration the held joints only accumulate, so the normal
+  // matrix is kept and only re-damped.
   void solve_step(const Eigen::VectorXd &q, const Vector6d &error, double damping) {
-    held_.setZero();
-    masked_ = jacobian_;
     for (int round = 0; round <= count_; ++round) {
-      Matrix6d normal = masked_ * masked_.transpose();
-      normal.diagonal().array() += damping;
-      step_ = masked_.transpose() * normal.llt().solve(error);
+      Matrix6d damped = normal_;
+      damped.diagonal().array() += damping;
+      Vector6d weights = solve_positive_definite(damped, error);
+      step_.noalias() = jacobian_.transpose() * weights;
       bool newly_held = false;
       for (int i = 0; i < count_; ++i) {
-        if (held_[i]) continue;
+        if (held_[i]) {
+          step_[i] = 0;
+          continue;
+        }
         if ((q[i] <= chain_.lower[i] && step_[i] < 0) || (q[i] >= chain_.upper[i] && step_[i] > 0)) {
           held_[i] = 1;
-          masked_.col(i).setZero();
+          add_column_outer_product(i, -1.0);
           newly_held = true;
         }
       }
@@ -160,12 +180,51 @@ class Solver {
     }
   }
 
+  // NORMAL += SIGN * J_i J_i^T, lower triangle only.
+  void add_column_outer_product(int i, double sign) {
+    for (int column = 0; column < 6; ++column) {
+      double scaled = sign * jacobian_(column, i);
+      for (int row = column; row < 6; ++row) normal_(row, column) += scaled * jacobian_(row, i);
+    }
+  }
+
+  // The solution x of A x = B for the symmetric positive definite A, of which
+  // only the lower triangle is read (Cholesky, unrolled for 6 x 6).
+  static Vector6d solve_positive_definite(Matrix6d &a, const Vector6d &b) {
+    for (int j = 0; j < 6; ++j) {
+      double diagonal = a(j, j);
+      for (int k = 0; k < j; ++k) diagonal -= a(j, k) * a(j, k);
+      diagonal = std::sqrt(std::max(diagonal, 1e-300));
+      a(j, j) = diagonal;
+      double inverse = 1.0 / diagonal;
+      for (int i = j + 1; i < 6; ++i) {
+        double value = a(i, j);
+        for (int k = 0; k < j; ++k) value -= a(i, k) * a(j, k);
+        a(i, j) = value * inverse;
+      }
+    }
+    Vector6d y;
+    for (int i = 0; i < 6; ++i) {
+      double value = b[i];
+      for (int k = 0; k < i; ++k) value -= a(i, k) * y[k];
+      y[i] = value / a(i, i);
+    }
+    Vector6d x;
+    for (int i = 5; i >= 0; --i) {
+      double value = y[i];
+      for (int k = i + 1; k < 6; ++k) value -= a(k, i) * x[k];
+      x[i] = value / a(i, i);
+    }
+    return x;
+  }
+
   const KinematicChain &chain_;
   int count_;
   double position_tolerance_, orientation_tolerance_;
   int max_iterations_;
   ChainState state_, trial_state_;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_, masked_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_;
+  Matrix6d normal_;
   Eigen::VectorXd trial_, step_;
   Eigen::Matrix<int, Eigen::Dynamic, 1> held_;
 };

@@ -21,6 +21,26 @@ Eigen::Matrix3d axis_rotation(const Eigen::Vector3d &axis, double angle) {
   return r;
 }
 
+int principal_axis_of(const Eigen::Vector3d &axis) {
+  for (int k = 0; k < 3; ++k)
+    if (axis[k] == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0) return k;
+  return -1;
+}
+
+void rotate_about(Eigen::Matrix3d &rotation, const Eigen::Vector3d &axis, int principal_axis,
+                  double angle) {
+  if (principal_axis < 0) {
+    rotation = rotation * axis_rotation(axis, angle);
+    return;
+  }
+  // About axis k only the other two columns turn: (a, b) -> (c a + s b, c b - s a).
+  double c = std::cos(angle), s = std::sin(angle);
+  int i = (principal_axis + 1) % 3, j = (principal_axis + 2) % 3;
+  Eigen::Vector3d a = rotation.col(i), b = rotation.col(j);
+  rotation.col(i) = c * a + s * b;
+  rotation.col(j) = c * b - s * a;
+}
+
 void chain_forward(const KinematicChain &chain, const double *q, ChainState &state) {
   size_t count = chain.segments.size();
   if (state.axes.size() != count) {
@@ -32,16 +52,17 @@ void chain_forward(const KinematicChain &chain, const double *q, ChainState &sta
   for (size_t k = 0; k < count; ++k) {
     const ChainSegment &segment = chain.segments[k];
     position += rotation * segment.translation;
-    rotation = rotation * segment.rotation;
+    if (segment.rotated) rotation = rotation * segment.rotation;
     double value = segment.offset;
     if (segment.variable >= 0) value += segment.multiplier * q[segment.variable];
-    Eigen::Vector3d axis = rotation * segment.axis;
+    Eigen::Vector3d axis = segment.principal_axis >= 0 ? Eigen::Vector3d(rotation.col(segment.principal_axis))
+                                                       : Eigen::Vector3d(rotation * segment.axis);
     state.axes[k] = axis;
     state.origins[k] = position;
     if (segment.prismatic) {
       position += value * axis;
     } else {
-      rotation = rotation * axis_rotation(segment.axis, value);
+      rotate_about(rotation, segment.axis, segment.principal_axis, value);
     }
   }
   state.position = position + rotation * chain.tip_translation;
@@ -212,6 +233,8 @@ cxb_status make_chain(const KinematicModel &model, int32_t base, int32_t tip, Ki
     segment.rotation = rotation;
     segment.translation = translation;
     segment.axis = joint.axis;
+    segment.rotated = !rotation.isIdentity(0.0);
+    segment.principal_axis = principal_axis_of(joint.axis);
     segment.prismatic = joint.type == CXB_JOINT_PRISMATIC;
     segment.multiplier = joint.multiplier;
     segment.offset = joint.offset;

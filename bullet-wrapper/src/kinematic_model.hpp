@@ -46,6 +46,8 @@ struct ChainSegment {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  bool rotated = false;     // ROTATION is not the identity
+  int principal_axis = -1;  // 0, 1, 2 when AXIS is +x, +y, +z; -1 otherwise
   bool prismatic = false;
   int32_t variable = -1;  // chain variable index, -1: a constant position (offset)
   double multiplier = 1, offset = 0;
@@ -102,6 +104,14 @@ extern HandleTable<KinematicModel> kinematic_models;
 
 // The rotation about the unit vector AXIS by ANGLE.
 Eigen::Matrix3d axis_rotation(const Eigen::Vector3d &axis, double angle);
+
+// ROTATION times the rotation about the unit vector AXIS by ANGLE, in place;
+// PRINCIPAL_AXIS (0, 1, 2 for +x, +y, +z, else -1) takes a shortcut.
+void rotate_about(Eigen::Matrix3d &rotation, const Eigen::Vector3d &axis, int principal_axis,
+                  double angle);
+
+// Which of +x, +y, +z AXIS is (0, 1, 2), or -1.
+int principal_axis_of(const Eigen::Vector3d &axis);
 
 // Fills STATE (sized by the caller or here) for chain positions Q.
 void chain_forward(const KinematicChain &chain, const double *q, ChainState &state);
