@@ -248,6 +248,12 @@ Prolog and rewriting its own plans with transformation rules."
   :pathname "tests/ffi/"
   :serial t
   :components ((:file "package")
+               ;; physics and rendering
+               (:file "foreign-resources")
+               (:file "physics-worlds")
+               (:file "physics-bodies")
+               (:file "physics-queries")
+               (:file "rendering")
                ;; URDF and kinematics
                (:file "urdf-description")
                (:file "kinematic-model")))

@@ -69,8 +69,8 @@ bool shape_allows_kind(const Shape &shape, int32_t kind) {
 // Teleports BODY: the bounding box follows at once and the body wakes up.
 void place(Body *body, const btTransform &transform) {
   btRigidBody *rigid_body = body->rigid_body.get();
-  rigid_body->setWorldTransform(transform);
-  rigid_body->setInterpolationWorldTransform(transform);
+  // Also the interpolation transform and the inertia tensor in the world frame.
+  rigid_body->setCenterOfMassTransform(transform);
   if (rigid_body->getBroadphaseHandle()) body->world->dynamics->updateSingleAabb(rigid_body);
   if (body->kind == CXB_BODY_DYNAMIC) rigid_body->activate(true);
 }
@@ -245,12 +245,14 @@ CXB_API cxb_status cxb_bodies_set_states(int32_t count, const cxb_handle *bodies
       transform.setOrigin(btVector3(state[0], state[1], state[2]));
       transform.getBasis().setValue(state[3], state[4], state[5], state[6], state[7], state[8],
                                     state[9], state[10], state[11]);
-      rigid_body->setWorldTransform(transform);
-      rigid_body->setInterpolationWorldTransform(transform);
+      rigid_body->setCenterOfMassTransform(transform);
       if (rigid_body->getBroadphaseHandle()) body->world->dynamics->updateSingleAabb(rigid_body);
       if (body->kind == CXB_BODY_DYNAMIC) {
-        rigid_body->setLinearVelocity(btVector3(state[12], state[13], state[14]));
-        rigid_body->setAngularVelocity(btVector3(state[15], state[16], state[17]));
+        btVector3 linear(state[12], state[13], state[14]), angular(state[15], state[16], state[17]);
+        rigid_body->setLinearVelocity(linear);
+        rigid_body->setAngularVelocity(angular);
+        rigid_body->setInterpolationLinearVelocity(linear);
+        rigid_body->setInterpolationAngularVelocity(angular);
         rigid_body->forceActivationState(static_cast<int>(state[18]));
         rigid_body->setDeactivationTime(state[19]);
       }

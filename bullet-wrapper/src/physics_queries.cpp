@@ -97,6 +97,40 @@ struct TouchCollector : btCollisionWorld::ContactResultCallback {
   }
 };
 
+// Bodies whose broadphase boxes overlap a box.
+struct BoxCandidates : btBroadphaseAabbCallback {
+  const btCollisionObject *self = nullptr;
+  std::vector<btCollisionObject *> found;
+
+  bool process(const btBroadphaseProxy *proxy) override {
+    auto *object = static_cast<btCollisionObject *>(proxy->m_clientObject);
+    if (object != self) found.push_back(object);
+    return true;
+  }
+};
+
+// Bullet's contactTest with one difference: a callback threshold above zero
+// also widens the search for candidates, which contactTest does not, so that
+// bodies within the threshold are found however far their boxes are apart.
+void contact_test(Body *body, btCollisionWorld::ContactResultCallback &callback) {
+  btCollisionWorld *world = body->world->dynamics.get();
+  btRigidBody *object = body->rigid_body.get();
+  double margin = callback.m_closestDistanceThreshold;
+  if (margin <= 0) {
+    world->contactTest(object, callback);
+    return;
+  }
+  btVector3 minimum, maximum;
+  object->getCollisionShape()->getAabb(object->getWorldTransform(), minimum, maximum);
+  btVector3 widening(margin, margin, margin);
+  BoxCandidates candidates;
+  candidates.self = object;
+  world->getBroadphase()->aabbTest(minimum - widening, maximum + widening, candidates);
+  for (btCollisionObject *other : candidates.found)
+    if (callback.needsCollision(other->getBroadphaseHandle()))
+      world->contactPairTest(object, other, callback);
+}
+
 cxb_status write_contacts(const char *where, const std::vector<cxb_contact> &contacts,
                           int32_t capacity, cxb_contact *out_contacts, int32_t *out_count) {
   if (!out_count || capacity < 0 || (capacity > 0 && !out_contacts))
@@ -159,7 +193,7 @@ CXB_API cxb_status cxb_body_contacts(cxb_handle body_handle, double max_distance
     if (!valid_distance(where, max_distance)) return CXB_INVALID_ARGUMENT;
     ContactCollector collector(body->rigid_body.get(), max_distance);
     QueryScope scope(body->world->dispatcher);
-    body->world->dynamics->contactTest(body->rigid_body.get(), collector);
+    contact_test(body, collector);
     return write_contacts(where, collector.contacts, capacity, out_contacts, out_count);
   });
 }
@@ -237,7 +271,7 @@ CXB_API cxb_status cxb_bodies_contact_test(int32_t count, const cxb_handle *bodi
       if (!body) return CXB_INVALID_HANDLE;
       ContactFlag flag(margin);
       QueryScope scope(body->world->dispatcher);
-      body->world->dynamics->contactTest(body->rigid_body.get(), flag);
+      contact_test(body, flag);
       out_in_contact[i] = flag.found;
     }
     return CXB_OK;
@@ -278,7 +312,7 @@ CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, 
       if (!body) return CXB_INVALID_HANDLE;
       TouchCollector collector(body->rigid_body.get(), margin);
       QueryScope scope(body->world->dispatcher);
-      body->world->dynamics->contactTest(body->rigid_body.get(), collector);
+      contact_test(body, collector);
       for (const btCollisionObject *other : collector.others) {
         if (pairs < capacity) {
           out_pairs[2 * pairs] = body->handle;

@@ -33,8 +33,8 @@ std::shared_ptr<Shape> make_convex_hull(const double *points, int count) {
   auto hull = std::make_unique<btConvexHullShape>();
   for (int i = 0; i < count; ++i)
     hull->addPoint(btVector3(points[3 * i], points[3 * i + 1], points[3 * i + 2]), false);
-  hull->recalcLocalAabb();
   hull->setMargin(convex_hull_margin);
+  hull->recalcLocalAabb();
   shape->hull_points.assign(points, points + 3 * count);
   shape->collision = std::move(hull);
   return shape;
