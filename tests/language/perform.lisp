@@ -76,3 +76,17 @@
         (three-transports)
         (is (equal '(:breakfast-cereal :milk :cup :tray) (performed-objects))))
       (is (eq node (cpl:task-tree-node (goal-path 4) tree))))))
+
+(defmethod exe:generic-perform ((designator (eql :unresolved)))
+  (setf (cpl:task-tree-node-parameters (cpl:current-task-tree-node))
+        (list (action :transporting :resolved-cup)))
+  :done)
+
+(cpl:def-top-level-cram-function perform-unresolved ()
+  (exe:perform :unresolved))
+
+(test a-goal-node-can-record-its-designator-as-resolved
+  (fresh-tree 'perform-unresolved)
+  (is (eq :done (perform-unresolved)))
+  (let ((goal (first (cpl:task-tree-node-children (top-level-node 'perform-unresolved)))))
+    (is (eq :resolved-cup (test-action-object (exe:perform-node-designator goal))))))
