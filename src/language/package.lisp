@@ -78,6 +78,7 @@
    #:remove-top-level-task-tree
    #:register-top-level-task-tree
    #:top-level-task-tree-names
+   #:with-fresh-task-trees
    #:seq
    #:par
    #:pursue

@@ -5,6 +5,14 @@
 (defvar *top-level-task-trees* (make-hash-table :test 'eq :synchronized t)
   "The task tree of each named top-level plan, by the plan's name.")
 
+(defmacro with-fresh-task-trees (() &body body)
+  "Run BODY with a registry of named task trees of its own, empty at first:
+the top-level plans BODY runs in this thread get trees nobody else sees, so
+that, for instance, evaluation workers in several threads can run the same
+top-level plan at once.  Threads BODY starts do not inherit the registry."
+  `(let ((*top-level-task-trees* (make-hash-table :test 'eq :synchronized t)))
+     ,@body))
+
 (defun get-top-level-task-tree (name)
   "The task tree of the top-level plan NAME (a symbol), made empty the first
 time it is asked for."
