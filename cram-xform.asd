@@ -341,12 +341,25 @@ Prolog and rewriting its own plans with transformation rules."
 (defsystem "cram-xform/tests/evaluation"
   :description "Tests of the evaluation layer."
   :around-compile cram-xform-strict-compilation
-  :depends-on ("cram-xform/tests/core" "cram-xform/evaluation" "cl-csv" "cl-ppcre")
+  :depends-on ("cram-xform/tests/core" "cram-xform/evaluation" "cl-csv" "cl-ppcre" "yason")
   :pathname "tests/evaluation/"
   :serial t
   :components ((:file "package")
                (:file "random-walk-experiment")
-               (:file "statistics")))
+               (:file "statistics")
+               (:file "experiment")
+               (:file "run")
+               (:file "run-store")
+               (:file "number-text")
+               (:file "summary")
+               (:file "samples-csv")
+               (:file "summary-json")
+               (:file "report-table")
+               (:file "plots")
+               (:file "reports")
+               (:file "worker")
+               (:file "progress")
+               (:file "runner")))
 
 (defsystem "cram-xform/tests/scenarios"
   :description "Tests of the scenarios layer."

@@ -25,7 +25,7 @@
    #:completed-seeds #:count-runs #:stored-runs #:merge-run-stores #:run-store-path #:run-store-file
    ;; workers and runner
    #:worker-main #:worker-died #:worker-start-error #:runner-error
-   #:*worker-attempts* #:run-missing-samples #:run-experiment
+   #:*worker-attempts* #:run-missing-samples #:run-experiment #:run-experiments
    ;; summary and reports
    #:*report-metrics* #:experiment-summary #:experiment-summary-name
    #:experiment-summary-variants #:experiment-summary-baseline #:variant-summary

@@ -18,7 +18,7 @@ found out on the first plot.")
   "Run gnuplot on SCRIPT, a string; a `plot-error' with its messages when it fails."
   (multiple-value-bind (output error-output status)
       (handler-case (uiop:run-program '("gnuplot") :input (make-string-input-stream script)
-                                                   :output :string :error-output :string
+                                                   :output nil :error-output :string
                                                    :ignore-error-status t)
         (error (condition)
           (error 'plot-error :format-control "Could not run gnuplot: ~a"
@@ -70,7 +70,14 @@ titled TITLE with the y axis Y-LABEL, into the PNG file PATH."
 groups without values are left out.  Returns PATH, or NIL when no group has values."
   (let ((groups (remove-if #'null groups :key #'cdr)))
     (when groups
-      (run-gnuplot (box-plot-script title y-label groups path))
+      (ensure-directories-exist path)
+      (when (probe-file path)
+        (delete-file path))
+      (let ((messages (run-gnuplot (box-plot-script title y-label groups path))))
+        ;; gnuplot reports an output file it cannot write, and goes on.
+        (unless (probe-file path)
+          (error 'plot-error :format-control "gnuplot did not write ~a:~%~a"
+                             :format-arguments (list path messages))))
       path)))
 
 (defun write-box-plots (experiment runs directory)

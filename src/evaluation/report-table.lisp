@@ -97,7 +97,7 @@ metric, variant, mean, baseline mean, change, t, df and one-tailed p."
                                                                              :degrees-of-freedom))
                                     (let ((p (variant-comparison other key :p-value)))
                                       (cond ((null p) "-")
-                                            ((< p 0.001d0) (format nil "~,2,2e" p))
+                                            ((< p 0.001d0) (format nil "~,2,,,,,'eE" p))
                                             (t (format nil "~,4f" p)))))))))
 
 (defun write-markdown-section (summary directory stream)

@@ -7,7 +7,7 @@
 the seeds of SHARD) into the directory OUT: samples.csv, summary.json,
 report.md and a box plot PNG per plotted metric; print its table on STREAM
 (NIL: no table).  Returns the `experiment-summary'."
-  (let* ((out (uiop:ensure-directory-pathname out))
+  (let* ((out (ensure-directories-exist (uiop:ensure-directory-pathname out)))
          (runs (stored-runs store (experiment-name experiment)
                             :variants (experiment-variants experiment)
                             :seeds (shard-seeds (experiment-seeds experiment) shard)))

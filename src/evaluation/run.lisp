@@ -74,12 +74,18 @@ its setup seed."
   (alexandria:when-let ((setup (experiment-setup-function experiment)))
     (call-with-seeded-random-state (experiment-setup-seed experiment) setup)))
 
+(defun wall-clock-seconds ()
+  "The wall-clock time in seconds, to the microsecond (the internal real time
+of SBCL advances in steps of milliseconds)."
+  (multiple-value-bind (seconds microseconds) (sb-ext:get-time-of-day)
+    (+ seconds (/ microseconds 1000000d0))))
+
 (defun run-sample (experiment variant seed)
   "Run the sample of VARIANT for SEED of EXPERIMENT in this process and return
 its `run'.  The sample function runs with `*random-state*' made from SEED; an
 error it signals, or metrics that are not a property list of reals and
 booleans, make a :failed run whose failure is the message."
-  (let ((start (get-internal-real-time))
+  (let ((start (wall-clock-seconds))
         (status :succeeded)
         (failure nil)
         (metrics '()))
@@ -96,5 +102,4 @@ booleans, make a :failed run whose failure is the message."
               metrics '())))
     (make-run :experiment-name (experiment-name experiment) :variant variant :seed seed
               :status status :failure failure :metrics metrics :worker (process-name)
-              :wall-seconds (/ (- (get-internal-real-time) start)
-                               (float internal-time-units-per-second 1d0)))))
+              :wall-seconds (- (wall-clock-seconds) start))))

@@ -216,3 +216,36 @@ by an earlier, interrupted call are not run again.  ON-EVENT is as for
                                                                (experiment-seeds experiment)
                                                                shard))))
                 ran)))))
+
+(defun run-experiments (experiments &key (out #p"results/") (workers 2) shard
+                                         (progress-stream *error-output*) on-event
+                                         (report-stream *standard-output*))
+  "Run EXPERIMENTS (distinct names) one after the other as `run-experiment'
+does, all into the one store OUT/runs.sqlite, and write each one's reports into
+OUT/<name>/; then OUT/report.md and OUT/summary.json cover them all, and their
+tables are printed on REPORT-STREAM.  Returns the summaries."
+  (let ((out (uiop:ensure-directory-pathname out))
+        (names (mapcar #'experiment-name experiments)))
+    (unless (= (length names) (length (remove-duplicates names :test #'string=)))
+      (experiment-error "run-experiments: the experiment names ~s are not distinct." names))
+    (ensure-directories-exist out)
+    (with-run-store (store (run-store-file out))
+      (let ((summaries
+              (loop for experiment in experiments
+                    do (run-missing-samples experiment store :workers workers :shard shard
+                                                             :out out
+                                                             :progress-stream progress-stream
+                                                             :on-event on-event)
+                    collect (write-reports experiment store
+                                           (merge-pathnames
+                                            (make-pathname :directory
+                                                           (list :relative
+                                                                 (experiment-name experiment)))
+                                            out)
+                                           :shard shard :stream nil))))
+        (write-summary-json summaries (merge-pathnames "summary.json" out))
+        (write-markdown-report summaries (merge-pathnames "report.md" out))
+        (when report-stream
+          (dolist (summary summaries)
+            (print-report-table summary report-stream)))
+        summaries))))

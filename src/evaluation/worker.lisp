@@ -195,6 +195,12 @@ and return it once it has rebuilt the experiment and run its setup; a
                        it: define it with define-experiment, or run it with 0 workers."
                       (experiment-name experiment)))
   (ensure-directories-exist log-path)
+  ;; A heading in the log, which also creates it: the process appends to it.
+  (with-open-file (log log-path :direction :output :if-exists :append
+                                :if-does-not-exist :create)
+    (multiple-value-bind (second minute hour day month year) (get-decoded-time)
+      (format log "~&;;;; ~d-~2,'0d-~2,'0d ~2,'0d:~2,'0d:~2,'0d: a worker for ~a starts~%"
+              year month day hour minute second (experiment-name experiment))))
   (let* ((process (uiop:launch-program (worker-command)
                                        :input :stream :output :stream
                                        :error-output log-path :if-error-output-exists :append

@@ -49,3 +49,22 @@ SAMPLES seeds from FIRST-SEED."
    :setup-seed 7
    :setup-function (lambda () (setf *step-scale* (+ 0.7d0 (random 0.1d0))))
    :sample-function (lambda (variant seed) (random-walk-sample variant seed steps))))
+
+(cram-xform.evaluation:define-experiment failing-setup-experiment ()
+  "An experiment whose setup fails, wherever it runs."
+  (cram-xform.evaluation:make-experiment
+   :name "failing-setup" :variants '("original") :seeds '(1 2)
+   :systems '("cram-xform/tests/evaluation")
+   :setup-function (lambda () (error "The kitchen could not be loaded."))
+   :sample-function (lambda (variant seed) (random-walk-sample variant seed 10))))
+
+(cram-xform.evaluation:define-experiment worker-killing-experiment (&key runner-pid)
+  "An experiment whose sample for seed 2 ends the process it runs in, unless
+that is the runner's process RUNNER-PID: a sample that crashes its worker."
+  (cram-xform.evaluation:make-experiment
+   :name "worker-killing" :variants '("original") :seeds '(1 2)
+   :systems '("cram-xform/tests/evaluation")
+   :sample-function (lambda (variant seed)
+                      (when (and (= seed 2) (/= runner-pid (sb-posix:getpid)))
+                        (sb-ext:exit :code 3 :abort t))
+                      (random-walk-sample variant seed 10))))
