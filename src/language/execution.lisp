@@ -160,14 +160,14 @@ another child already has WANTED."
     (if taken (1+ highest) wanted)))
 
 (defun add-code-child (frame form ordinal call-number)
-  "A new child of FRAME's node for the ORDINAL-th call of FORM; its cell."
+  "A new child of FRAME's node for the ORDINAL-th call of FORM; its cell.
+The caller records its code and then tells the observers."
   (let* ((tree (frame-tree frame))
          (node (%make-task-tree-node :form form :call-number call-number :ordinal ordinal
                                      :parent (frame-node frame)
                                      :run (task-tree-run-count tree))))
     (stamp-created node)
-    (prog1 (link-child-after-cursor frame node)
-      (notify tree :node-added node))))
+    (link-child-after-cursor frame node)))
 
 (declaim (inline code-child-p))
 (defun code-child-p (node form ordinal)
@@ -193,18 +193,39 @@ first right after the cursor, where it is when things run as they did."
   (loop for (tombstone-form . tombstone-ordinal) in (task-tree-node-tombstones parent)
         thereis (and (= ordinal tombstone-ordinal) (form-equal form tombstone-form))))
 
-(defun frame-child-cell (frame form)
-  "The cell of the child the next call of FORM in FRAME runs as, or NIL when
-that call was removed from the tree."
-  (let ((ordinal (next-ordinal frame form)))
-    (if (frame-fresh frame)
-        (add-code-child frame form ordinal ordinal)
-        (let ((cell (find-code-child-cell frame form ordinal))
-              (parent (frame-node frame)))
-          (cond (cell (setf (frame-cursor frame) cell))
-                ((tombstoned-p parent form ordinal) nil)
-                (t (add-code-child frame form ordinal
-                                   (free-call-number parent form ordinal))))))))
+(defun record-code (node sexp function parameters)
+  "Record SEXP, FUNCTION and PARAMETERS as NODE's original code."
+  (let ((code (task-tree-node-code node)))
+    (if code
+        (setf (code-sexp code) sexp
+              (code-function code) function
+              (code-parameters code) parameters)
+        (setf (task-tree-node-code node)
+              (make-code :sexp sexp :function function :parameters parameters)))))
+
+(defun frame-child-cell (frame form sexp function parameters)
+  "The cell of the child the next call of FORM in FRAME runs as, its code
+recorded as SEXP, FUNCTION and PARAMETERS, or NIL when that call was removed
+from the tree.  A new child is told to the observers once its code is
+recorded."
+  (let* ((ordinal (next-ordinal frame form))
+         (parent (frame-node frame))
+         (old-cell (and (not (frame-fresh frame))
+                        (find-code-child-cell frame form ordinal))))
+    (cond (old-cell
+           (setf (frame-cursor frame) old-cell)
+           (record-code (car old-cell) sexp function parameters)
+           old-cell)
+          ((and (not (frame-fresh frame)) (tombstoned-p parent form ordinal))
+           nil)
+          (t
+           (let ((cell (add-code-child frame form ordinal
+                                       (if (frame-fresh frame)
+                                           ordinal
+                                           (free-call-number parent form ordinal)))))
+             (record-code (car cell) sexp function parameters)
+             (notify (frame-tree frame) :node-added (car cell))
+             cell)))))
 
 ;;; Running nodes.
 
@@ -239,22 +260,11 @@ replacement if it has one, else its code.  Returns what the code returns."
         (unless finished
           (evaporate-node tree node))))))
 
-(defun record-code (node sexp function parameters)
-  "Record SEXP, FUNCTION and PARAMETERS as NODE's original code."
-  (let ((code (task-tree-node-code node)))
-    (if code
-        (setf (code-sexp code) sexp
-              (code-function code) function
-              (code-parameters code) parameters)
-        (setf (task-tree-node-code node)
-              (make-code :sexp sexp :function function :parameters parameters)))))
-
-(defun run-code-child (frame cell sexp function parameters)
-  "Run the child in CELL, called by FRAME's code with FUNCTION, described by
-SEXP, on PARAMETERS; then the inserted children that follow it."
+(defun run-code-child (frame cell)
+  "Run the child in CELL, which FRAME's code called, on the parameters its
+code records; then the inserted children that follow it."
   (let ((node (car cell)))
-    (record-code node sexp function parameters)
-    (multiple-value-prog1 (execute-node frame node parameters)
+    (multiple-value-prog1 (execute-node frame node (task-tree-node-parameters node))
       (when (frame-inserted frame)
         (run-inserted-after frame cell)))))
 
@@ -265,9 +275,9 @@ just call FUNCTION.  A call removed from the tree by an edit returns NIL."
   (let ((frame *current-frame*))
     (if (null frame)
         (apply function parameters)
-        (let ((cell (frame-child-cell frame form)))
+        (let ((cell (frame-child-cell frame form sexp function parameters)))
           (when cell
-            (run-code-child frame cell sexp function parameters))))))
+            (run-code-child frame cell))))))
 
 ;;; Children that run from the tree.
 

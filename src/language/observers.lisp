@@ -5,7 +5,8 @@
 ;;; An observer is a function of two arguments, an event and a node, called in
 ;;; the thread that changed the tree, right when the change happens:
 ;;;
-;;;   :node-added          NODE joined the tree (a call reached it for the first time)
+;;;   :node-added          NODE joined the tree: a call reached it for the first time
+;;;                        (its code and parameters are recorded), or a path named it
 ;;;   :status-changed      NODE's status changed (read it with task-tree-node-status)
 ;;;   :code-replaced       NODE got a new code replacement
 ;;;   :replacement-removed NODE lost one of its code replacements

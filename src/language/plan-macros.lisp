@@ -43,14 +43,13 @@ KIND (:par, :pursue or :try-all) macro whose node is running."
         (run-branches-unrecorded kind (mapcar #'third branches))
         (let* ((tree (frame-tree frame))
                (pending (loop for (form sexp function) in branches
-                              for cell = (frame-child-cell frame form)
+                              for cell = (frame-child-cell frame form sexp function '())
                               when cell
-                                collect (list cell sexp function))))
-          (dolist (entry pending)
-            (reach-node tree (car (first entry))))
+                                collect cell)))
+          (dolist (cell pending)
+            (reach-node tree (car cell)))
           (flet ((run-next ()
-                   (destructuring-bind (cell sexp function) (pop pending)
-                     (run-code-child frame cell sexp function '()))))
+                   (run-code-child frame (pop pending))))
             (unwind-protect
                  (ecase kind
                    (:par (let ((values '()))
@@ -63,8 +62,8 @@ KIND (:par, :pursue or :try-all) macro whose node is running."
                                      do (handler-case (return-from run-branches (run-next))
                                           (plan-failure (failure) (push failure failures))))
                                (error 'composite-failure :failures (nreverse failures)))))
-              (dolist (entry pending)
-                (evaporate-node tree (car (first entry))))))))))
+              (dolist (cell pending)
+                (evaporate-node tree (car cell)))))))))
 
 (defun expand-parallel (kind name forms)
   "The code of the KIND plan macro NAME on FORMS."

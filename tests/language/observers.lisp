@@ -91,3 +91,13 @@
     (cpl:add-task-tree-observer (recording-observer log) tree)
     (cpl:remove-top-level-task-tree 'three-transports)
     (is (equal '((:tree-removed nil :created)) (logged log)))))
+
+(test an-added-node-already-holds-its-designator
+  (fresh-tree 'three-transports)
+  (let ((designators '()))
+    (cpl:with-task-tree-observer ((lambda (event node)
+                                    (when (and (eq event :node-added) (exe:perform-node-p node))
+                                      (push (test-action-object (exe:perform-node-designator node))
+                                            designators))))
+      (with-performing () (three-transports)))
+    (is (equal '(:breakfast-cereal :milk :cup) (reverse designators)))))
