@@ -162,6 +162,9 @@ the designators layer signals it for `desig:reference' and
                      (error-description condition)
                      (designator-error-designator condition)))))
 
+(setf (documentation 'designator-error-designator 'function)
+      "The designator the designator error CONDITION is about.")
+
 ;;; CRAM's names for the same failures, for handling them (they are types,
 ;;; not classes: signal the classes above).
 

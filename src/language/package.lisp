@@ -168,5 +168,4 @@
    #:insert-perform-node
    #:perform-node-p
    #:perform-node-designator
-   #:*perform-form*
-   #:?designator))
+   #:*perform-form*))

@@ -50,7 +50,9 @@ kind, DATA is what was saved of it."
   (type nil)
   (data nil))
 
-(setf (documentation 'unknown-trace-object-type 'function)
+(setf (documentation 'unknown-trace-object-p 'function)
+      "True when OBJECT stands for an object a trace held but this image could not rebuild."
+      (documentation 'unknown-trace-object-type 'function)
       "The kind of object the unknown trace object OBJECT stands for."
       (documentation 'unknown-trace-object-data 'function)
       "What the trace file saved of the object the unknown trace object OBJECT stands for.")

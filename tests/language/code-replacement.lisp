@@ -33,7 +33,7 @@ transports of three-transports with two code replacements."
       (three-transports)
       (is (equal '(:cup :milk :breakfast-cereal) (performed-objects))))
     (let ((first (cpl:task-tree-node (goal-path 1) tree)))
-      (is (equal '(exe:perform exe:?designator) (cpl:code-sexp (cpl:task-tree-node-code first))))
+      (is (equal '(exe:perform exe::?designator) (cpl:code-sexp (cpl:task-tree-node-code first))))
       (is (equal '(transformation-1)
                  (cpl:code-sexp (first (cpl:task-tree-node-code-replacements first)))))
       (is (eq (cpl:task-tree-node-effective-code first)

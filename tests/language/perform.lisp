@@ -21,7 +21,7 @@
     (is (equal (list (goal-path 1) (goal-path 2) (goal-path 3))
                (mapcar #'cpl:task-tree-node-path
                        (cpl:task-tree-node-children (top-level-node 'three-transports)))))
-    (is (equal '(cpl-impl::goal (exe:perform exe:?designator) :call 3)
+    (is (equal '(cpl-impl::goal (exe:perform exe::?designator) :call 3)
                (first (goal-path 3))))
     (is (null (member :call (first (goal-path 1)))))))
 
@@ -37,7 +37,7 @@
              (is (eq :succeeded (cpl:task-tree-node-status node)))
              (is (eq object (cpl:task-tree-node-result node)))
              (is (equal exe:*perform-form* (cpl:task-tree-node-form node)))
-             (is (equal '(exe:perform exe:?designator)
+             (is (equal '(exe:perform exe::?designator)
                         (cpl:code-sexp (cpl:task-tree-node-code node)))))
     (is (null (cpl:task-tree-node (goal-path 4) tree)))))
 

@@ -52,5 +52,5 @@
       (is (functionp (cpl:code-function (cpl:task-tree-node-code node))))
       (is (eq (cpl:task-tree-node-code node) (cpl:task-tree-node-effective-code node)))
       (is (not (cpl:task-tree-node-inserted-p node)))
-      (is (equal '(cpl-impl::goal (exe:perform exe:?designator)) (cpl:task-tree-node-form node)))
+      (is (equal '(cpl-impl::goal (exe:perform exe::?designator)) (cpl:task-tree-node-form node)))
       (is (= 2 (cpl:task-tree-node-call-number node))))))

@@ -56,7 +56,7 @@ inserted node, a tombstone and a stale node."
       (is (equalp (tree-actions 'transport-all) (node-actions (perform-nodes loaded))))
       (is (equal '(deliver-elsewhere (at :table))
                  (cpl:code-sexp (first (cpl:task-tree-node-code-replacements node)))))
-      (is (equal '(exe:perform exe:?designator) (cpl:code-sexp (cpl:task-tree-node-code node))))
+      (is (equal '(exe:perform exe::?designator) (cpl:code-sexp (cpl:task-tree-node-code node))))
       (is (equalp (exe:perform-node-designator (transport-step 0 1)) (exe:perform-node-designator node)))
       (is (equal '((:motion :cup 1.5d0))
                  (cpl:task-tree-node-motions

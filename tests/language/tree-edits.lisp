@@ -156,7 +156,7 @@ and no two nodes share a path."
                    (:fetching :tray)
                    (:fetching :spoon) (:delivering :spoon) (:fetching :knife) (:delivering :knife))
                  (performed))))
-    (is (equal '((transport) (transport :call 2) (cpl-impl::goal (exe:perform exe:?designator))
+    (is (equal '((transport) (transport :call 2) (cpl-impl::goal (exe:perform exe::?designator))
                  (transport :call 3) (transport :call 4))
                (mapcar #'cpl:task-tree-node-path-part
                        (cpl:task-tree-node-children (top-level-node 'transport-all)))))
