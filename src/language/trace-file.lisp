@@ -240,7 +240,7 @@ nodes in the same places, with equal codes, parameters, statuses, times,
 results, failures and motions (objects compared by what their trace holds)."
   (and (eq (task-tree-name task-tree) (task-tree-name other-task-tree))
        (= (task-tree-run-count task-tree) (task-tree-run-count other-task-tree))
-       (equalp (task-tree-trace-forms task-tree) (task-tree-trace-forms other-task-tree))))
+       (equal (task-tree-trace-forms task-tree) (task-tree-trace-forms other-task-tree))))
 
 (defun save-task-tree (task-tree pathname)
   "Write TASK-TREE as an execution trace file (format `+trace-format-version+',
