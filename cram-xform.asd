@@ -181,7 +181,8 @@ extensions, pp-plans)."
                (:file "reports")
                (:file "worker")
                (:file "progress")
-               (:file "runner")))
+               (:file "runner")
+               (:file "memory-profile")))
 
 (defsystem "cram-xform/scenarios"
   :description "The thesis' scenarios 1 to 3 and the experiments built on them."
@@ -359,7 +360,8 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "reports")
                (:file "worker")
                (:file "progress")
-               (:file "runner")))
+               (:file "runner")
+               (:file "memory-profile")))
 
 (defsystem "cram-xform/tests/scenarios"
   :description "Tests of the scenarios layer."

@@ -12,6 +12,7 @@
 ;;;;   (:experiment (constructor . args))      (:ready "host:pid")  or  (:error "why")
 ;;;;   (:run "variant" seed)                   (:result (:variant ... :metrics ...))
 ;;;;   (:run ...) ...                          ...
+;;;;   (:status)                               (:status :runs n :resident-mb r :heap-mb h)
 ;;;;   (:quit) or end of file                  (exits)
 ;;;;
 ;;;; The worker loads the systems before it reads the experiment message, so
@@ -84,12 +85,24 @@
       (error "The experiment recipe ~s built ~s, no experiment." recipe experiment))
     experiment))
 
+(defun process-memory ()
+  "This process's memory after a full garbage collection, as two values in MB:
+resident (VmRSS of /proc/self/status) and the Lisp heap in use."
+  (sb-ext:gc :full t)
+  (values (with-open-file (status "/proc/self/status")
+            (loop for line = (read-line status nil)
+                  while line
+                  when (alexandria:starts-with-subseq "VmRSS:" line)
+                    do (return (/ (parse-integer line :start 6 :junk-allowed t) 1024d0))))
+          (/ (sb-kernel:dynamic-usage) 1048576d0)))
+
 (defun worker-main (&key (input *standard-input*) (output *standard-output*))
   "The body of a worker process: answer the runner's messages on INPUT with
 messages on OUTPUT until (:quit) or end of file (see the protocol above).
 Everything else the process prints goes to `*error-output*'."
   (let ((*standard-output* *error-output*)
-        (experiment nil))
+        (experiment nil)
+        (runs 0))
     (handler-case
         (loop for message = (read-message input)
               do (case (first message)
@@ -106,6 +119,11 @@ Everything else the process prints goes to `*error-output*'."
                       (unless experiment
                         (error "Asked to run ~a ~d before an experiment was given." variant seed))
                       (write-message (list :result (run->plist (run-sample experiment variant seed)))
+                                     output)
+                      (incf runs)))
+                   (:status
+                    (multiple-value-bind (resident heap) (process-memory)
+                      (write-message (list :status :runs runs :resident-mb resident :heap-mb heap)
                                      output)))
                    (t (error "The message ~s is none the worker knows." message))))
       (stream-error ()
@@ -229,6 +247,16 @@ and return it once it has rebuilt the experiment and run its setup; a
       (:error (error 'worker-died :worker worker :reason (second answer)))
       (t (error 'worker-died :worker worker
                              :reason (format nil "it answered ~s to a run" answer))))))
+
+(defun worker-status (worker)
+  "The property list (:runs :resident-mb :heap-mb) WORKER reports: how many
+samples it ran and its memory after a full garbage collection."
+  (send-to-worker worker '(:status))
+  (let ((answer (receive-from-worker worker)))
+    (unless (eq (first answer) :status)
+      (error 'worker-died :worker worker
+                          :reason (format nil "it answered ~s to a status request" answer)))
+    (rest answer)))
 
 (defun stop-worker (worker)
   "Tell WORKER to quit and wait for its process to end; kill it when it cannot be told."

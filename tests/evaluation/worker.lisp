@@ -73,3 +73,21 @@
       (let ((message (cram-xform.evaluation::read-message stream)))
         (is (eq :error (first message)))
         (is (search "NO-SUCH-EXPERIMENT-CONSTRUCTOR" (second message)))))))
+
+(test a-worker-reports-its-runs-and-memory
+  (let* ((recipe (cram-xform.evaluation:experiment-recipe (random-walk-experiment :samples 1)))
+         (output (with-output-to-string (stream)
+                   (with-input-from-string
+                       (input (with-output-to-string (messages)
+                                (dolist (message (list (list :experiment recipe)
+                                                       '(:run "original" 1) '(:status)))
+                                  (cram-xform.evaluation::write-message message messages))))
+                     (let ((*step-scale* nil))
+                       (cram-xform.evaluation:worker-main :input input :output stream)))))
+         (status (with-input-from-string (stream output)
+                   (loop for message = (cram-xform.evaluation::read-message stream)
+                         while message
+                         when (eq :status (first message)) return (rest message)))))
+    (is (= 1 (getf status :runs)))
+    (is (< 10 (getf status :resident-mb)))
+    (is (< 1 (getf status :heap-mb) (getf status :resident-mb)))))
