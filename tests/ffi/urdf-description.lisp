@@ -175,3 +175,56 @@
   (let ((arm (two-link-arm)))
     (signals cram-xform.ffi:urdf-error (cram-xform.ffi:find-urdf-link arm "wing_link"))
     (signals cram-xform.ffi:urdf-error (cram-xform.ffi:find-urdf-joint arm "wing_joint"))))
+
+;;; An expanded PR2 description whose package:// meshes are not here.
+
+(defun expanded-pr2 (&rest arguments)
+  "The expanded PR2 fixture, loaded with ARGUMENTS."
+  (apply #'cram-xform.ffi:load-urdf
+         (cram-xform.tests:fixture-file "pr2-expanded-missing-meshes.urdf") arguments))
+
+(defun mesh-references (pathname)
+  "How many mesh file names of the form package://... the file PATHNAME holds."
+  (let ((text (uiop:read-file-string pathname))
+        (reference "filename=\"package://"))
+    (loop for start = (search reference text) then (search reference text :start2 (1+ start))
+          while start count t)))
+
+(test an-expanded-pr2-with-absent-meshes-fails-listing-every-one
+  (handler-case (progn (expanded-pr2) (fail "The expanded PR2 loaded without its meshes."))
+    (cram-xform.ffi:urdf-missing-meshes-error (condition)
+      (let ((missing (cram-xform.ffi:urdf-missing-meshes-error-missing-meshes condition))
+            (report (princ-to-string condition)))
+        (is (= (mesh-references (cram-xform.tests:fixture-file "pr2-expanded-missing-meshes.urdf"))
+               (length missing)))
+        (is (search "package://pr2_description/meshes/upper_arm_v0/upper_arm.dae" report))
+        (is (search "package://pr2_description/meshes/gripper_v0/l_finger_tip_L.stl" report))
+        (is (find "r_upper_arm_link" missing :key #'cram-xform.ffi:urdf-missing-mesh-link
+                                              :test #'string=))))))
+
+(test an-expanded-pr2-loads-with-bounding-primitives-on-request
+  (let* ((pr2 (expanded-pr2 :missing-meshes :replace))
+         (geometries (loop for link across (cram-xform.ffi:urdf-description-links pr2)
+                           append (cram-xform.ffi:urdf-link-visuals link)
+                           append (cram-xform.ffi:urdf-link-collisions link))))
+    (is (notany (lambda (geometry) (eq :mesh (cram-xform.ffi:urdf-geometry-type geometry)))
+                geometries))
+    (is (= (mesh-references (cram-xform.tests:fixture-file "pr2-expanded-missing-meshes.urdf"))
+           (count-if #'cram-xform.ffi:urdf-geometry-replaced-p geometries)))
+    ;; The base's visual mesh becomes its collision box.
+    (let ((base-visual (first (cram-xform.ffi:urdf-link-visuals
+                               (cram-xform.ffi:find-urdf-link pr2 "base_link")))))
+      (is (eq :box (cram-xform.ffi:urdf-geometry-type base-visual)))
+      (is (close-list-p '(0.668d0 0.668d0 0.3d0) (cram-xform.ffi:urdf-geometry-size base-visual)
+                        1d-9)))
+    ;; The upper arm has only its inertia: that of a uniform 0.3 x 0.12 x 0.12 m
+    ;; box of 6.01769 kg about (0.21 0 -0.01), so the stand-in is that box there.
+    (let* ((upper-arm (cram-xform.ffi:find-urdf-link pr2 "r_upper_arm_link"))
+           (collision (first (cram-xform.ffi:urdf-link-collisions upper-arm))))
+      (is (eq :box (cram-xform.ffi:urdf-geometry-type collision)))
+      (is (close-list-p '(0.12d0 0.12d0 0.3d0)
+                        (sort (copy-list (cram-xform.ffi:urdf-geometry-size collision)) #'<) 1d-4))
+      (is (close-list-p '(0.21d0 0d0 -0.01d0)
+                        (subseq (cram-xform.ffi:urdf-geometry-origin collision) 0 3) 1d-9))
+      (is (string= "package://pr2_description/meshes/upper_arm_v0/upper_arm_L.stl"
+                   (cram-xform.ffi:urdf-geometry-mesh-uri collision))))))
