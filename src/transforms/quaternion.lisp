@@ -22,7 +22,8 @@
 (defmethod make-load-form ((quaternion quaternion) &optional environment)
   (make-load-form-saving-slots quaternion :environment environment))
 
-(declaim (inline make-quaternion make-identity-rotation q-dot q-norm %q* q-inv rotate))
+(declaim (inline make-quaternion make-identity-rotation q-dot q-norm %q* q-inv
+                 rotated-coordinates rotate))
 
 (defun make-quaternion (x y z w)
   "The quaternion W + Xi + Yj + Zk; any reals, stored as double floats.  It is
@@ -99,26 +100,34 @@ the rotation b followed by the rotation a, as in CRAM."
                         (- (* scale (quaternion-z quaternion)))
                         (* scale (quaternion-w quaternion))))))
 
-(defun rotate (quaternion vector)
-  "VECTOR rotated by QUATERNION (which need not be normalized: only its
-direction counts)."
-  (declare (type quaternion quaternion) (type 3d-vector vector))
+(defun rotated-coordinates (quaternion x y z)
+  "The coordinates, as three values, of the vector (X Y Z) rotated by
+QUATERNION (which need not be normalized: only its direction counts)."
+  (declare (type quaternion quaternion) (type double-float x y z))
   ;; v' = v + 2/|q|^2 (w (u x v) + u x (u x v)), u the vector part: q v q^-1
   ;; without building the intermediate quaternions.
   (let* ((qx (quaternion-x quaternion)) (qy (quaternion-y quaternion))
          (qz (quaternion-z quaternion)) (qw (quaternion-w quaternion))
-         (vx (3d-vector-x vector)) (vy (3d-vector-y vector)) (vz (3d-vector-z vector))
          (squared-norm (+ (* qx qx) (* qy qy) (* qz qz) (* qw qw))))
     (when (zerop squared-norm)
       (transforms-error "rotate: the zero quaternion ~a is no rotation." quaternion))
     (let* ((scale (/ 2d0 squared-norm))
-           (cx (- (* qy vz) (* qz vy)))
-           (cy (- (* qz vx) (* qx vz)))
-           (cz (- (* qx vy) (* qy vx)))
+           (cx (- (* qy z) (* qz y)))
+           (cy (- (* qz x) (* qx z)))
+           (cz (- (* qx y) (* qy x)))
            (tx (+ (* qw cx) (- (* qy cz) (* qz cy))))
            (ty (+ (* qw cy) (- (* qz cx) (* qx cz))))
            (tz (+ (* qw cz) (- (* qx cy) (* qy cx)))))
-      (%make-3d-vector (+ vx (* scale tx)) (+ vy (* scale ty)) (+ vz (* scale tz))))))
+      (values (+ x (* scale tx)) (+ y (* scale ty)) (+ z (* scale tz))))))
+
+(defun rotate (quaternion vector)
+  "VECTOR rotated by QUATERNION (which need not be normalized: only its
+direction counts)."
+  (declare (type quaternion quaternion) (type 3d-vector vector))
+  (multiple-value-bind (x y z)
+      (rotated-coordinates quaternion (3d-vector-x vector) (3d-vector-y vector)
+                           (3d-vector-z vector))
+    (%make-3d-vector x y z)))
 
 (defun axis-angle->quaternion (axis angle)
   "The rotation by ANGLE radians about the 3d-vector AXIS (any non-zero length)."

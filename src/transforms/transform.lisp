@@ -50,7 +50,12 @@ and ROTATION given; a stamped transform stays stamped, with its frames and stamp
 (defun transform-point (transform point)
   "The 3d-vector POINT mapped by TRANSFORM: rotated, then translated."
   (declare (type transform transform) (type 3d-vector point))
-  (v+ (transform-translation transform) (rotate (transform-rotation transform) point)))
+  (let ((translation (transform-translation transform)))
+    (multiple-value-bind (x y z)
+        (rotated-coordinates (transform-rotation transform)
+                             (3d-vector-x point) (3d-vector-y point) (3d-vector-z point))
+      (%make-3d-vector (+ x (3d-vector-x translation)) (+ y (3d-vector-y translation))
+                       (+ z (3d-vector-z translation))))))
 
 (defun %transform* (a b)
   "The composition of the transforms A and B: B applied first, then A."
