@@ -135,7 +135,11 @@ Lisp-side indexes."
                "cram-xform/prolog" "cram-xform/designators")
   :pathname "src/robot/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "robot-description")
+               (:file "arms")
+               (:file "robot-state")
+               (:file "inverse-kinematics")))
 
 (defsystem "cram-xform/plans"
   :description "Action groundings and the pick-and-place plans (nicknames exe
@@ -321,7 +325,9 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/robot")
   :pathname "tests/robot/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "arms")
+               (:file "inverse-kinematics")))
 
 (defsystem "cram-xform/tests/plans"
   :description "Tests of the plans layer."

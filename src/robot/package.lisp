@@ -2,4 +2,21 @@
 
 (defpackage #:cram-xform.robot
   (:use #:cl)
-  (:nicknames))
+  (:nicknames)
+  (:local-nicknames (#:ffi #:cram-xform.ffi))
+  (:export
+   ;; robot-description.lisp
+   #:*pr2-urdf-pathname* #:pr2-description #:pr2-kinematic-model
+   #:pose-vector->pose #:pose->pose-vector
+   ;; arms.lisp
+   #:*arms* #:*torso-joint* #:*arm-base-link* #:*robot-base-link* #:*camera-frame*
+   #:*head-pan-joint* #:*head-tilt-joint* #:*gripper-open-position* #:*gripper-closed-position*
+   #:arm-joint-names #:tool-frame #:gripper-joint #:gripper-links #:arm-links
+   #:parked-arm-positions #:arm-chain #:torso-chain #:torso-limits
+   ;; robot-state.lisp
+   #:robot-base-pose #:robot-joint-position #:robot-joint-positions
+   #:robot-state #:robot-state-p #:make-robot-state #:robot-state-base-pose
+   #:robot-state-joint-positions
+   ;; inverse-kinematics.lisp
+   #:*ik-attempts* #:*torso-search-step*
+   #:robot-link-pose #:tool-frame-pose #:arm-joint-positions #:ik))
