@@ -206,6 +206,7 @@ Prolog and rewriting its own plans with transformation rules."
                "cram-xform/world" "cram-xform/language" "cram-xform/prolog"
                "cram-xform/designators" "cram-xform/reasoning" "cram-xform/robot"
                "cram-xform/plans" "cram-xform/transformation"
+               (:file "thesis-comparison")
                "cram-xform/evaluation" "cram-xform/scenarios")
   :in-order-to ((test-op (test-op "cram-xform/tests"))))
 
@@ -397,3 +398,4 @@ Prolog and rewriting its own plans with transformation rules."
   :perform (test-op (operation component)
              (declare (ignore operation component))
              (uiop:symbol-call :cram-xform.tests :run-tests-and-report)))
+               (:file "thesis-comparison")

@@ -33,4 +33,6 @@
    #:variant-summary-variant #:variant-summary-runs #:variant-summary-errors
    #:variant-summary-error-percent #:variant-statistic #:variant-comparison
    #:summarize-experiment #:write-samples-csv #:write-summary-json #:write-markdown-report
-   #:print-report-table #:plot-error #:write-box-plots #:write-reports))
+   #:print-report-table #:plot-error #:write-box-plots #:write-reports
+   ;; thesis comparison
+   #:*thesis-results* #:thesis-table #:thesis-comparison-rows #:write-thesis-comparison))
