@@ -68,6 +68,28 @@ worker loads before rebuilding it), RECIPE (how a worker rebuilds it, set by
   (recipe nil :type list)
   (description "" :type string :read-only t))
 
+;; The functions defstruct made, documented like every exported function.
+(setf (documentation 'experiment-p 'function)
+      "True when OBJECT is an experiment."
+      (documentation 'experiment-name 'function)
+      "The name of the experiment EXPERIMENT, the key of its runs in the store."
+      (documentation 'experiment-variants 'function)
+      "The variants (strings) of EXPERIMENT, the baseline first."
+      (documentation 'experiment-seeds 'function)
+      "The seeds of EXPERIMENT, in the order they are run."
+      (documentation 'experiment-sample-function 'function)
+      "The function (variant seed -> metrics plist) of EXPERIMENT."
+      (documentation 'experiment-setup-function 'function)
+      "The function run once per process before the samples of EXPERIMENT, or NIL."
+      (documentation 'experiment-setup-seed 'function)
+      "The seed of the random state EXPERIMENT's setup function runs with."
+      (documentation 'experiment-systems 'function)
+      "The ASDF systems a worker loads before rebuilding EXPERIMENT."
+      (documentation 'experiment-recipe 'function)
+      "(constructor . arguments) that rebuilds EXPERIMENT, or NIL (see define-experiment)."
+      (documentation 'experiment-description 'function)
+      "A sentence saying what EXPERIMENT compares.")
+
 (defmethod print-object ((experiment experiment) stream)
   (print-unreadable-object (experiment stream :type t)
     (format stream "~a: ~{~a~^ vs ~}, ~d seed~:p" (experiment-name experiment)

@@ -21,6 +21,10 @@ threads: every operation holds LOCK."
   (connection nil)
   (lock (bt:make-lock "run store") :read-only t))
 
+;; The functions defstruct made, documented like every exported function.
+(setf (documentation 'run-store-path 'function)
+      "The file of the run store STORE.")
+
 (defmethod print-object ((store run-store) stream)
   (print-unreadable-object (store stream :type t)
     (format stream "~a~:[ (closed)~;~]" (run-store-path store) (run-store-connection store))))

@@ -19,6 +19,29 @@ time it took; WORKER names the process (host:pid)."
   (metrics '() :type list :read-only t)
   (worker "" :type string :read-only t))
 
+;; The functions defstruct made, documented like every exported function.
+(setf (documentation 'make-run 'function)
+      "A run from the keywords EXPERIMENT-NAME, VARIANT, SEED, STATUS, FAILURE,
+WALL-SECONDS, METRICS and WORKER (see the structure run)."
+      (documentation 'run-p 'function)
+      "True when OBJECT is a run."
+      (documentation 'run-experiment-name 'function)
+      "The name of the experiment RUN belongs to."
+      (documentation 'run-variant 'function)
+      "The variant RUN ran."
+      (documentation 'run-seed 'function)
+      "The seed RUN ran with."
+      (documentation 'run-status 'function)
+      "How RUN ended: :succeeded, :failed or :crashed."
+      (documentation 'run-failure 'function)
+      "The message of what went wrong in RUN, or NIL."
+      (documentation 'run-wall-seconds 'function)
+      "The wall-clock seconds RUN took."
+      (documentation 'run-metrics 'function)
+      "The metrics of RUN, a property list of keywords and reals."
+      (documentation 'run-worker 'function)
+      "The process (host:pid) that ran RUN.")
+
 (defmethod print-object ((run run) stream)
   (print-unreadable-object (run stream :type t)
     (format stream "~a ~a seed ~d ~(~a~)" (run-experiment-name run) (run-variant run)

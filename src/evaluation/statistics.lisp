@@ -157,6 +157,14 @@ samples do not define it (see `welch-t-test')."
   (degrees-of-freedom nil :type (or null double-float) :read-only t)
   (p-value nil :type (or null double-float) :read-only t))
 
+;; The functions defstruct made, documented like every exported function.
+(setf (documentation 'welch-test-t-statistic 'function)
+      "The t statistic of the welch-test TEST, or NIL."
+      (documentation 'welch-test-degrees-of-freedom 'function)
+      "The Welch-Satterthwaite degrees of freedom of the welch-test TEST, or NIL."
+      (documentation 'welch-test-p-value 'function)
+      "The one-tailed p-value of the welch-test TEST, or NIL.")
+
 (defun welch-t-statistic (original transformed)
   "Welch's t statistic of the samples TRANSFORMED against ORIGINAL (sequences of
 at least two reals each): (mean TRANSFORMED - mean ORIGINAL) divided by the

@@ -65,6 +65,22 @@ PLOTS written for it (pathnames)."
   (shard nil)
   (plots '()))
 
+;; The functions defstruct made, documented like every exported function.
+(setf (documentation 'experiment-summary-name 'function)
+      "The name of the experiment SUMMARY summarizes."
+      (documentation 'experiment-summary-baseline 'function)
+      "The baseline variant of the experiment SUMMARY summarizes."
+      (documentation 'experiment-summary-variants 'function)
+      "The variant-summaries of SUMMARY, the baseline first."
+      (documentation 'variant-summary-variant 'function)
+      "The variant SUMMARY summarizes."
+      (documentation 'variant-summary-runs 'function)
+      "How many runs of its variant SUMMARY covers."
+      (documentation 'variant-summary-errors 'function)
+      "How many of SUMMARY's runs are error runs."
+      (documentation 'variant-summary-error-percent 'function)
+      "The share of error runs in SUMMARY, in percent, or NIL without runs.")
+
 (defun metric-values (runs key)
   "The values of the metric KEY of those RUNS without error that have it."
   (loop for run in runs

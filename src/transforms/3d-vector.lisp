@@ -21,6 +21,9 @@
 (defmethod make-load-form ((vector 3d-vector) &optional environment)
   (make-load-form-saving-slots vector :environment environment))
 
+(setf (documentation '3d-vector-p 'function)
+      "True when OBJECT is a 3d-vector (a point-stamped is one too).")
+
 (declaim (inline make-3d-vector make-identity-vector))
 
 (defun make-3d-vector (x y z)

@@ -19,6 +19,9 @@
 (defmethod make-load-form ((pose pose) &optional environment)
   (make-load-form-saving-slots pose :environment environment))
 
+(setf (documentation 'pose-p 'function)
+      "True when OBJECT is a pose (a pose-stamped is one too).")
+
 (declaim (inline make-pose origin orientation pose->transform transform->pose))
 
 (defun make-pose (origin orientation)

@@ -22,6 +22,8 @@
 (defmethod make-load-form ((quaternion quaternion) &optional environment)
   (make-load-form-saving-slots quaternion :environment environment))
 
+(setf (documentation 'quaternion-p 'function) "True when OBJECT is a quaternion.")
+
 (declaim (inline make-quaternion make-identity-rotation q-dot q-norm %q* q-inv
                  rotated-coordinates rotate))
 

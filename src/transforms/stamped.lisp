@@ -34,6 +34,11 @@ every vector function takes it.  Immutable."
   (frame-id "" :type string :read-only t)
   (stamp 0d0 :type double-float :read-only t))
 
+;; The predicates defstruct made, documented like every exported function.
+(setf (documentation 'pose-stamped-p 'function) "True when OBJECT is a pose-stamped."
+      (documentation 'transform-stamped-p 'function) "True when OBJECT is a transform-stamped."
+      (documentation 'point-stamped-p 'function) "True when OBJECT is a point-stamped.")
+
 (defmethod print-object ((pose pose-stamped) stream)
   (print-transforms-object pose stream 'make-pose-stamped
                            (list (pose-stamped-frame-id pose) (pose-stamped-stamp pose)

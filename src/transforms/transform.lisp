@@ -20,6 +20,9 @@
 (defmethod make-load-form ((transform transform) &optional environment)
   (make-load-form-saving-slots transform :environment environment))
 
+(setf (documentation 'transform-p 'function)
+      "True when OBJECT is a transform (a transform-stamped is one too).")
+
 (declaim (inline make-transform translation rotation %transform* transform-point))
 
 (defun make-transform (translation rotation)
