@@ -139,7 +139,9 @@ Lisp-side indexes."
                (:file "robot-description")
                (:file "arms")
                (:file "robot-state")
-               (:file "inverse-kinematics")))
+               (:file "inverse-kinematics")
+               (:file "object-types")
+               (:file "grasps")))
 
 (defsystem "cram-xform/plans"
   :description "Action groundings and the pick-and-place plans (nicknames exe
@@ -328,7 +330,9 @@ Prolog and rewriting its own plans with transformation rules."
   :serial t
   :components ((:file "package")
                (:file "arms")
-               (:file "inverse-kinematics")))
+               (:file "inverse-kinematics")
+               (:file "object-types")
+               (:file "grasps")))
 
 (defsystem "cram-xform/tests/plans"
   :description "Tests of the plans layer."

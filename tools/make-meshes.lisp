@@ -98,8 +98,8 @@ CLOSE-BOTTOM, the first point's circle is closed by a disc facing down."
   (box 0.01 0.28 0.03 :x -0.22))
 
 (defun tray-base ()
-  "The block a tray rests on, 0.35 x 0.22 x 0.05 m."
-  (box 0.35 0.22 0.05))
+  "The block a tray rests on, 0.33 x 0.22 x 0.05 m."
+  (box 0.33 0.22 0.05))
 
 (defun normal (triangle)
   "The unit normal of TRIANGLE by the right-hand rule."

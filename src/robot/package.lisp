@@ -19,4 +19,14 @@
    #:robot-state-joint-positions
    ;; inverse-kinematics.lisp
    #:*ik-attempts* #:*torso-search-step*
-   #:robot-link-pose #:tool-frame-pose #:arm-joint-positions #:ik))
+   #:robot-link-pose #:tool-frame-pose #:arm-joint-positions #:ik
+   ;; object-types.lisp
+   #:*object-types* #:object-type-urdf-pathname #:object-type-description #:object-type-mass
+   #:object-type-bounds #:object-type-dimensions #:object-type-bottom-height #:standing-pose
+   ;; grasps.lisp
+   #:*pre-grasp-distance* #:*lift-distance*
+   #:grasp #:grasp-p #:grasp-object-type #:grasp-name #:grasp-position #:grasp-approach
+   #:grasp-closing #:grasp-holding-opening
+   #:object-type-grasps #:find-grasp #:grasp-orientation #:grasp-pose #:pre-grasp-pose
+   #:grasp-poses #:grasp-gripper-opening #:lifted #:object-relative->map
+   #:tray-slot-pose))
