@@ -188,7 +188,8 @@ extensions, pp-plans)."
                (:file "worker")
                (:file "progress")
                (:file "runner")
-               (:file "memory-profile")))
+               (:file "memory-profile")
+               (:file "run-options")))
 
 (defsystem "cram-xform/scenarios"
   :description "The thesis' scenarios 1 to 3 and the experiments built on them."
@@ -208,6 +209,7 @@ Prolog and rewriting its own plans with transformation rules."
                "cram-xform/world" "cram-xform/language" "cram-xform/prolog"
                "cram-xform/designators" "cram-xform/reasoning" "cram-xform/robot"
                "cram-xform/plans" "cram-xform/transformation"
+               (:file "thesis-comparison")
                (:file "thesis-comparison")
                "cram-xform/evaluation" "cram-xform/scenarios")
   :in-order-to ((test-op (test-op "cram-xform/tests"))))
@@ -372,7 +374,8 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "worker")
                (:file "progress")
                (:file "runner")
-               (:file "memory-profile")))
+               (:file "memory-profile")
+               (:file "run-options")))
 
 (defsystem "cram-xform/tests/scenarios"
   :description "Tests of the scenarios layer."
@@ -402,4 +405,5 @@ Prolog and rewriting its own plans with transformation rules."
   :perform (test-op (operation component)
              (declare (ignore operation component))
              (uiop:symbol-call :cram-xform.tests :run-tests-and-report)))
+               (:file "thesis-comparison")
                (:file "thesis-comparison")

@@ -26,7 +26,7 @@
    ;; workers and runner
    #:worker-main #:worker-died #:worker-start-error #:runner-error
    #:*worker-attempts* #:run-missing-samples #:run-experiment #:run-experiments
-   #:worker-memory-profile
+   #:worker-memory-profile #:run-options-from-environment
    ;; summary and reports
    #:*report-metrics* #:experiment-summary #:experiment-summary-name
    #:experiment-summary-variants #:experiment-summary-baseline #:variant-summary

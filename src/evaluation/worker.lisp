@@ -101,6 +101,8 @@ resident (VmRSS of /proc/self/status) and the Lisp heap in use."
 messages on OUTPUT until (:quit) or end of file (see the protocol above).
 Everything else the process prints goes to `*error-output*'."
   (let ((*standard-output* *error-output*)
+        ;; A sample that reads its standard input must not eat the runner's messages.
+        (*standard-input* (make-concatenated-stream))
         (experiment nil)
         (runs 0))
     (handler-case

@@ -1,0 +1,35 @@
+;;;; The runner's options from the environment: OUT, WORKERS, SHARD, SAMPLES and SEED, as `make eval' passes them.
+
+(in-package #:cram-xform.evaluation)
+
+(defun environment-value (name)
+  "The value of the environment variable NAME, or NIL when it is unset or empty."
+  (let ((value (uiop:getenv name)))
+    (when (and value (plusp (length (string-trim " " value))))
+      (string-trim " " value))))
+
+(defun environment-integer (name minimum)
+  "The environment variable NAME as an integer of at least MINIMUM, or NIL when
+unset; an `experiment-error' naming the variable when it is something else."
+  (alexandria:when-let ((value (environment-value name)))
+    (let ((integer (ignore-errors (parse-integer value))))
+      (unless (and integer (>= integer minimum))
+        (experiment-error "~a=~a is not an integer of at least ~d." name value minimum))
+      integer)))
+
+(defun run-options-from-environment (&key (out "results") (workers 2) (seed 1))
+  "The runner's options as `make eval' passes them in the environment, as a
+property list: :out (OUT, a directory pathname; by default OUT), :workers
+(WORKERS, default WORKERS), :shard (SHARD, `k/n', checked, or NIL), :samples
+(SAMPLES, or NIL when unset, so that the experiment's own default applies) and
+:seed (SEED, the first seed, default SEED).  A malformed value is an
+`experiment-error' naming its variable."
+  (let ((shard (environment-value "SHARD")))
+    (when shard
+      (parse-shard shard))
+    (list :out (uiop:ensure-directory-pathname
+                (uiop:parse-native-namestring (or (environment-value "OUT") out)))
+          :workers (or (environment-integer "WORKERS" 0) workers)
+          :shard shard
+          :samples (environment-integer "SAMPLES" 1)
+          :seed (or (environment-integer "SEED" 0) seed))))
