@@ -185,6 +185,7 @@ extensions, pp-plans)."
                (:file "report-table")
                (:file "plots")
                (:file "reports")
+               (:file "thesis-comparison")
                (:file "worker")
                (:file "progress")
                (:file "runner")
@@ -209,8 +210,6 @@ Prolog and rewriting its own plans with transformation rules."
                "cram-xform/world" "cram-xform/language" "cram-xform/prolog"
                "cram-xform/designators" "cram-xform/reasoning" "cram-xform/robot"
                "cram-xform/plans" "cram-xform/transformation"
-               (:file "thesis-comparison")
-               (:file "thesis-comparison")
                "cram-xform/evaluation" "cram-xform/scenarios")
   :in-order-to ((test-op (test-op "cram-xform/tests"))))
 
@@ -371,6 +370,7 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "report-table")
                (:file "plots")
                (:file "reports")
+               (:file "thesis-comparison")
                (:file "worker")
                (:file "progress")
                (:file "runner")
@@ -405,5 +405,3 @@ Prolog and rewriting its own plans with transformation rules."
   :perform (test-op (operation component)
              (declare (ignore operation component))
              (uiop:symbol-call :cram-xform.tests :run-tests-and-report)))
-               (:file "thesis-comparison")
-               (:file "thesis-comparison")
