@@ -68,11 +68,24 @@ Redefinitions are left alone, so that a file can be recompiled at the REPL."
   :description "The projection world over Bullet: objects, URDF robots, queries,
 rendering (nickname btr)."
   :around-compile cram-xform-strict-compilation
-  :depends-on ("alexandria" "cram-xform/utilities" "cram-xform/transforms"
+  :depends-on ("alexandria" "bordeaux-threads" "cram-xform/utilities" "cram-xform/transforms"
                "cram-xform/ffi")
   :pathname "src/world/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "conditions")
+               (:file "poses")
+               (:file "world")
+               (:file "shapes")
+               (:file "objects")
+               (:file "attachments")
+               (:file "robot-model")
+               (:file "world-state")
+               (:file "simulation")
+               (:file "contacts")
+               (:file "png")
+               (:file "rendering")
+               (:file "visibility")))
 
 (defsystem "cram-xform/language"
   :description "The plan language, the task tree and the execution trace
@@ -273,7 +286,19 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/world")
   :pathname "tests/world/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "world")
+               (:file "poses")
+               (:file "shapes")
+               (:file "objects")
+               (:file "attachments")
+               (:file "robot-model")
+               (:file "world-state")
+               (:file "simulation")
+               (:file "contacts")
+               (:file "png")
+               (:file "rendering")
+               (:file "visibility")))
 
 (defsystem "cram-xform/tests/language"
   :description "Tests of the language layer."
