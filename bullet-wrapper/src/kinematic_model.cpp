@@ -120,6 +120,8 @@ cxb_status build(const UrdfModel &urdf, KinematicModel &model) {
     joint.origin_rotation = pose_rotation(source.origin);
     joint.origin_translation = Eigen::Vector3d(source.origin[0], source.origin[1], source.origin[2]);
     joint.axis = Eigen::Vector3d(source.axis[0], source.axis[1], source.axis[2]);
+    joint.rotated = !joint.origin_rotation.isIdentity(0.0);
+    joint.principal_axis = principal_axis_of(joint.axis);
     if (joint.moves() && source.mimic_joint < 0) {
       joint.variable = static_cast<int32_t>(model.variables.size());
       KinematicVariable variable;
@@ -182,8 +184,11 @@ double joint_position(const KinematicJoint &joint, const double *positions) {
 
 // The poses of all links for POSITIONS, written to OUT (7 per link).
 void link_poses(const KinematicModel &model, const double *positions, double *out) {
-  std::vector<Eigen::Matrix3d> rotations(model.link_count);
-  std::vector<Eigen::Vector3d> translations(model.link_count);
+  // Scratch kept per thread: forward kinematics runs thousands of times a second.
+  thread_local std::vector<Eigen::Matrix3d> rotations;
+  thread_local std::vector<Eigen::Vector3d> translations;
+  rotations.resize(model.link_count);
+  translations.resize(model.link_count);
   rotations[0].setIdentity();
   translations[0].setZero();
   write_pose(rotations[0], translations[0], out);
@@ -191,13 +196,14 @@ void link_poses(const KinematicModel &model, const double *positions, double *ou
     const Eigen::Matrix3d &parent_rotation = rotations[joint.parent_link];
     Eigen::Vector3d translation = translations[joint.parent_link] +
                                   parent_rotation * joint.origin_translation;
-    Eigen::Matrix3d rotation = parent_rotation * joint.origin_rotation;
+    Eigen::Matrix3d rotation =
+        joint.rotated ? Eigen::Matrix3d(parent_rotation * joint.origin_rotation) : parent_rotation;
     if (joint.moves()) {
       double value = joint_position(joint, positions);
       if (joint.type == CXB_JOINT_PRISMATIC) {
         translation += value * (rotation * joint.axis);
       } else {
-        rotation = rotation * axis_rotation(joint.axis, value);
+        rotate_about(rotation, joint.axis, joint.principal_axis, value);
       }
     }
     rotations[joint.child_link] = rotation;

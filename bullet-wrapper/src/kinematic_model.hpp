@@ -21,6 +21,8 @@ struct KinematicJoint {
   Eigen::Matrix3d origin_rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d origin_translation = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  bool rotated = false;     // ORIGIN_ROTATION is not the identity
+  int principal_axis = -1;  // 0, 1, 2 when AXIS is +x, +y, +z; -1 otherwise
   // The joint's position is multiplier * positions[variable] + offset; a
   // variable of its own has multiplier 1 and offset 0; variable -1 means the
   // joint does not move (fixed, floating, planar, or a mimic of such a joint).
