@@ -56,7 +56,8 @@ cannot be run as asked; the message names the experiment and the problem."))
 in the store), VARIANTS (strings, the first the baseline), SEEDS (distinct
 non-negative integers), SAMPLE-FUNCTION (variant seed -> metrics plist),
 SETUP-FUNCTION (no arguments, or NIL), SETUP-SEED, SYSTEMS (the ASDF systems a
-worker loads before rebuilding it), RECIPE (how a worker rebuilds it, set by
+worker loads before rebuilding it), FIGURES-FUNCTION (draws the report's extra
+figures, or NIL), RECIPE (how a worker rebuilds it, set by
 `define-experiment') and DESCRIPTION."
   (name "" :type string :read-only t)
   (variants '() :type list :read-only t)
@@ -65,6 +66,7 @@ worker loads before rebuilding it), RECIPE (how a worker rebuilds it, set by
   (setup-function nil :read-only t)
   (setup-seed 0 :type (integer 0) :read-only t)
   (systems '() :type list :read-only t)
+  (figures-function nil :read-only t)
   (recipe nil :type list)
   (description "" :type string :read-only t))
 
@@ -85,6 +87,8 @@ worker loads before rebuilding it), RECIPE (how a worker rebuilds it, set by
       "The seed of the random state EXPERIMENT's setup function runs with."
       (documentation 'experiment-systems 'function)
       "The ASDF systems a worker loads before rebuilding EXPERIMENT."
+      (documentation 'experiment-figures-function 'function)
+      "The function that draws the extra figures of EXPERIMENT's report, or NIL."
       (documentation 'experiment-recipe 'function)
       "(constructor . arguments) that rebuilds EXPERIMENT, or NIL (see define-experiment)."
       (documentation 'experiment-description 'function)
@@ -96,15 +100,19 @@ worker loads before rebuilding it), RECIPE (how a worker rebuilds it, set by
             (experiment-variants experiment) (length (experiment-seeds experiment)))))
 
 (defun make-experiment (&key name variants seeds sample-function setup-function
-                             (setup-seed 0) systems (description ""))
+                             (setup-seed 0) systems figures-function (description ""))
   "An experiment named NAME (a non-empty string without `/') comparing
 VARIANTS (distinct strings, the first the baseline) over SEEDS (distinct
 non-negative integers), each sample by SAMPLE-FUNCTION, a function designator
 called with a variant and a seed that returns the metrics plist.
 SETUP-FUNCTION, when given, runs once per process before its first sample, with
 `*random-state*' seeded from SETUP-SEED.  SYSTEMS are the ASDF systems (names)
-a worker process loads so that the functions exist there.  See the file's
-header for the metrics and for `define-experiment'."
+a worker process loads so that the functions exist there.  FIGURES-FUNCTION,
+when given, is called by the report, in the runner's process, with the
+report's directory, and returns the figures it drew there as a list of
+(caption . pathname), which report.md shows (the task trees before and after
+a rule, the kitchen at the end of a run).  See the file's header for the
+metrics and for `define-experiment'."
   (flet ((check (valid-p control &rest arguments)
            (unless valid-p
              (apply #'experiment-error
@@ -124,6 +132,8 @@ header for the metrics and for `define-experiment'."
            "the sample function ~s is no function designator." sample-function)
     (check (or (null setup-function) (functionp setup-function) (symbolp setup-function))
            "the setup function ~s is no function designator." setup-function)
+    (check (or (null figures-function) (functionp figures-function) (symbolp figures-function))
+           "the figures function ~s is no function designator." figures-function)
     (check (typep setup-seed '(integer 0)) "the setup seed ~s is no non-negative integer."
            setup-seed)
     (check (and (alexandria:proper-list-p systems) (every #'stringp systems))
@@ -132,6 +142,7 @@ header for the metrics and for `define-experiment'."
   (%make-experiment :name name :variants (copy-list variants) :seeds (copy-list seeds)
                     :sample-function sample-function :setup-function setup-function
                     :setup-seed setup-seed :systems (copy-list systems)
+                    :figures-function figures-function
                     :description description))
 
 (defmacro define-experiment (name lambda-list &body body)

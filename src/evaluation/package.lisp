@@ -14,6 +14,7 @@
    #:experiment-error #:experiment #:experiment-p #:make-experiment #:define-experiment
    #:experiment-name #:experiment-variants #:experiment-seeds #:experiment-sample-function
    #:experiment-setup-function #:experiment-setup-seed #:experiment-systems
+   #:experiment-figures-function
    #:experiment-recipe #:experiment-description
    #:parse-shard #:shard-seeds #:experiment-samples
    ;; run

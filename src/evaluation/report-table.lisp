@@ -138,6 +138,11 @@ linking its plots relative to DIRECTORY."
     (dolist (plot (experiment-summary-plots summary))
       (format stream "![~a](~a)~%" (pathname-name plot)
               (uiop:native-namestring (uiop:enough-pathname plot directory)))))
+  (when (experiment-summary-figures summary)
+    (format stream "~%Figures:~%~%")
+    (loop for (caption . path) in (experiment-summary-figures summary)
+          do (format stream "- ~a: ![~a](~a)~%" caption caption
+                     (uiop:native-namestring (uiop:enough-pathname path directory)))))
   (terpri stream))
 
 (defun write-markdown-report (summaries path)

@@ -56,14 +56,15 @@ WALL-SECONDS the mean wall time of a run."
 
 (defstruct (experiment-summary (:copier nil))
   "The summary of an experiment NAME: its DESCRIPTION, the BASELINE variant,
-VARIANTS (`variant-summary's, baseline first), the SHARD it covers, and the
-PLOTS written for it (pathnames)."
+VARIANTS (`variant-summary's, baseline first), the SHARD it covers, the
+PLOTS written for it (pathnames) and its other FIGURES ((caption . pathname))."
   (name "" :type string)
   (description "" :type string)
   (baseline "" :type string)
   (variants '())
   (shard nil)
-  (plots '()))
+  (plots '())
+  (figures '()))
 
 ;; The functions defstruct made, documented like every exported function.
 (setf (documentation 'experiment-summary-name 'function)
@@ -132,9 +133,10 @@ the mean and the one-tailed Welch test that RUNS' mean is lower."
                         :degrees-of-freedom (welch-test-degrees-of-freedom test)
                         :p-value (welch-test-p-value test)))))
 
-(defun summarize-experiment (experiment runs &key shard plots)
+(defun summarize-experiment (experiment runs &key shard plots figures)
   "The `experiment-summary' of EXPERIMENT from RUNS, its stored runs (of any
-variants; those of other variants are ignored); SHARD and PLOTS are recorded."
+variants; those of other variants are ignored); SHARD, PLOTS and FIGURES are
+recorded."
   (let* ((variants (experiment-variants experiment))
          (keys (metric-keys runs))
          (runs-by-variant (mapcar (lambda (variant)
@@ -148,6 +150,7 @@ variants; those of other variants are ignored); SHARD and PLOTS are recorded."
      :baseline (first variants)
      :shard shard
      :plots plots
+     :figures figures
      :variants (cons baseline-summary
                      (loop for variant in (rest variants)
                            for variant-runs in (rest runs-by-variant)
