@@ -182,8 +182,7 @@ extensions, pp-plans)."
   :around-compile cram-xform-strict-compilation
   :depends-on ("alexandria" "bordeaux-threads" "cl-ppcre" "sqlite" "sb-posix"
                "cram-xform/utilities" "cram-xform/transforms"
-               "cram-xform/language" "cram-xform/reasoning" "cram-xform/plans"
-               "cram-xform/transformation")
+               "cram-xform/language")
   :pathname "src/evaluation/"
   :serial t
   :components ((:file "package")
