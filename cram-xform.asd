@@ -119,7 +119,17 @@ built-ins."
   :depends-on ("alexandria" "cram-xform/utilities")
   :pathname "src/prolog/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "conditions")
+               (:file "unify")
+               (:file "machine")
+               (:file "terms")
+               (:file "predicates")
+               (:file "compiler")
+               (:file "handlers")
+               (:file "fact-groups")
+               (:file "query")
+               (:file "library")))
 
 (defsystem "cram-xform/designators"
   :description "Object, location, action and motion designators (nickname desig)."
@@ -329,7 +339,17 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/prolog")
   :pathname "tests/prolog/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "conditions")
+               (:file "unify")
+               (:file "machine")
+               (:file "terms")
+               (:file "predicates")
+               (:file "compiler")
+               (:file "handlers")
+               (:file "fact-groups")
+               (:file "query")
+               (:file "library")))
 
 (defsystem "cram-xform/tests/designators"
   :description "Tests of the designators layer."

@@ -1,0 +1,113 @@
+;;;; Queries: (prolog query &optional bindings), a lazy list of binding sets computed as they are asked for.
+
+(in-package #:cram-xform.prolog)
+
+;;; A query runs in a machine of its own.  The lazy list of its solutions
+;;; holds the machine in its unforced tail; each forced element is a binding
+;;; set copied out of the machine, so a solution never shares structure with
+;;; the search, and the machine keeps nothing of the solutions it handed
+;;; out.  Once the query has no more solutions the machine is dropped.
+
+(defstruct (query (:constructor make-query (source machine frame variables bindings))
+                  (:copier nil))
+  "A running query: its SOURCE, MACHINE, the FRAME of its variables, the
+VARIABLES ((?symbol . slot) ...), the initial BINDINGS, and its STATUS:
+:new, :ready (between solutions), :running, :done or :aborted."
+  source machine frame variables bindings
+  (status :new))
+
+(defun start-query (source bindings)
+  "A query of SOURCE, a goal, under the binding set BINDINGS, ready to run."
+  (let* ((compiled (compile-goal-term source :query))
+         (machine (make-machine))
+         (frame (make-frame (compiled-goal-slot-count compiled)))
+         (variables (compiled-goal-variables compiled))
+         (map (make-variable-map)))
+    (loop for (symbol . slot) in variables
+          do (let ((variable (fresh-variable machine symbol)))
+               (setf (svref frame slot) variable)
+               (push (cons variable symbol) (variable-map-pairs map))))
+    (let ((satisfiable
+            (loop for (symbol . value) in bindings
+                  for entry = (assoc symbol variables)
+                  always (or (null entry)
+                             (machine-unify machine (svref frame (cdr entry))
+                                            (import-term machine
+                                                         (substitute-vars value bindings)
+                                                         map))))))
+      (setf (machine-goal machine) (and satisfiable (compiled-goal-goal compiled))
+            (machine-frame machine) frame)
+      (let ((query (make-query source machine frame variables bindings)))
+        (unless satisfiable
+          (setf (query-status query) :done))
+        query))))
+
+(defun solution-bindings (query)
+  "The binding set of QUERY's current solution: its variables that are bound
+(in the order they occur in the query), then the initial bindings of other
+variables."
+  (let ((map nil)
+        (frame (query-frame query)))
+    (flet ((unbound-symbol (variable)
+             (or (lvar-name variable)
+                 (variable-symbol variable (or map (setf map (make-variable-map)))))))
+      (let ((bindings
+              (loop for (symbol . slot) in (query-variables query)
+                    for variable = (svref frame slot)
+                    for value = (deref variable)
+                    unless (eq value variable)
+                      collect (cons symbol
+                                    (cond ((consp value) (map-term #'unbound-symbol value))
+                                          ((logic-variable-p value) (unbound-symbol value))
+                                          (t value))))))
+        (append bindings
+                (remove-if (lambda (binding) (assoc (car binding) (query-variables query)))
+                           (query-bindings query)))))))
+
+(defun next-solution (query)
+  "Compute QUERY's next solution.  Two values: its binding set and true, or
+NIL and NIL when there are no more."
+  (ecase (query-status query)
+    (:done (values nil nil))
+    (:aborted (error 'query-aborted :query (query-source query)))
+    (:running (error "The Prolog query ~s was asked for a solution while computing one."
+                     (query-source query)))
+    ((:new :ready)
+     (let ((machine (query-machine query))
+           (first-time (eq (query-status query) :new))
+           (completed nil))
+       (setf (query-status query) :running)
+       (unwind-protect
+            (let* ((*machine* machine)
+                   (found (if first-time
+                              (run machine)
+                              (and (backtrack machine) (run machine)))))
+              (multiple-value-prog1
+                  (if found
+                      (values (solution-bindings query) t)
+                      (values nil nil))
+                (setf completed t)
+                (if found
+                    (setf (query-status query) :ready)
+                    (setf (query-status query) :done
+                          (query-machine query) nil
+                          (query-frame query) nil))))
+         (unless completed
+           (setf (query-status query) :aborted
+                 (query-machine query) nil
+                 (query-frame query) nil)))))))
+
+(defun prolog (query &optional bindings)
+  "The solutions of the goal QUERY under the binding set BINDINGS, as a lazy
+list of binding sets ((?variable . value) ...), NIL when there is none.  The
+first solution is computed now, each further one when the lazy list is
+asked for it (LAZY-CDR).  A solution binds the query's variables that it
+gives a value, and keeps BINDINGS' other variables.  Predicates are found
+by name, whatever package QUERY was read in.  A query that does not parse
+signals a PROLOG-SYNTAX-ERROR, one calling an unknown predicate an
+UNDEFINED-PREDICATE."
+  (let ((running (start-query query bindings)))
+    (lazy-list ()
+      (multiple-value-bind (solution found) (next-solution running)
+        (when found
+          (cont solution))))))

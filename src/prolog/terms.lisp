@@ -1,0 +1,206 @@
+;;;; Terms of a running query: resolving, copying, moving them to and from ?variable patterns, ordering.
+
+(in-package #:cram-xform.prolog)
+
+;;; Inside the machine a term is Lisp data in which logic variables may
+;;; occur.  Outside it (query results, handler arguments, Lisp functions
+;;; called by lisp-fun) a term is a pattern in which ?symbols stand for the
+;;; variables.  Walking a term never forces a lazy tail: a lazy list comes
+;;; from Lisp and holds no logic variable in its unforced part.
+
+(defun map-term (function term)
+  "TERM with every logic variable (bound ones followed) replaced by what
+FUNCTION returns for it, FUNCTION being called on the unbound variables.
+Parts that do not change are shared."
+  (labels ((walk (term)
+             (let ((term (deref term)))
+               (cond ((logic-variable-p term) (funcall function term))
+                     ((consp term)
+                      (let* ((head (car term))
+                             (tail (cdr term))
+                             (new-head (walk head))
+                             (new-tail (if (lazy-tail-p tail) tail (walk tail))))
+                        (if (and (eq head new-head) (eq tail new-tail))
+                            term
+                            (cons new-head new-tail))))
+                     (t term)))))
+    (walk term)))
+
+(defun resolved-term (term)
+  "TERM with its bound logic variables replaced by their values; unbound
+ones stay.  Inside a predicate written in Lisp, this is what an argument
+stands for."
+  (map-term #'identity term))
+
+(defun ground-term-p (term)
+  "True when TERM holds no unbound logic variable."
+  (labels ((walk (term)
+             (let ((term (deref term)))
+               (cond ((logic-variable-p term) nil)
+                     ((consp term)
+                      (and (walk (car term))
+                           (or (lazy-tail-p (cdr term)) (walk (cdr term)))))
+                     (t t)))))
+    (walk term)))
+
+(defun term-variables (term)
+  "The unbound logic variables in TERM, each once, in the order they occur."
+  (let ((variables '()))
+    (labels ((walk (term)
+               (let ((term (deref term)))
+                 (cond ((logic-variable-p term) (pushnew term variables))
+                       ((consp term)
+                        (walk (car term))
+                        (unless (lazy-tail-p (cdr term))
+                          (walk (cdr term))))))))
+      (walk term))
+    (nreverse variables)))
+
+(defun copy-term-fresh (machine term)
+  "A copy of TERM, resolved, whose unbound variables are new ones of MACHINE
+(the same new variable for each occurrence of an old one)."
+  (let ((renaming '()))
+    (map-term (lambda (variable)
+                (or (cdr (assoc variable renaming))
+                    (let ((fresh (fresh-variable machine)))
+                      (push (cons variable fresh) renaming)
+                      fresh)))
+              term)))
+
+;;; A variable map relates the logic variables of a term handed out of the
+;;; machine to the ?symbols standing for them, so that what comes back in
+;;; (a handler's binding sets, a Lisp function's result) means the same
+;;; variables.
+
+(defstruct (variable-map (:constructor make-variable-map ()) (:copier nil))
+  "Pairs (logic-variable . ?symbol) of the variables handed out of the machine."
+  (pairs '()))
+
+(defun variable-symbol (variable map)
+  "The ?symbol standing for the logic VARIABLE under MAP, made on first use."
+  (or (cdr (assoc variable (variable-map-pairs map)))
+      (let ((symbol (gensym "?G")))
+        (push (cons variable symbol) (variable-map-pairs map))
+        symbol)))
+
+(defun export-term (term map)
+  "TERM resolved, each unbound logic variable replaced by its ?symbol under MAP."
+  (map-term (lambda (variable) (variable-symbol variable map)) term))
+
+(defun import-term (machine pattern map)
+  "PATTERN with its ?symbols replaced by logic variables of MACHINE: a
+symbol of MAP by its variable, any other by a new variable (the same one for
+all its occurrences, which MAP then remembers), ?_ by a new one each time.
+Parts without ?symbols are shared."
+  (labels ((walk (pattern)
+             (cond ((is-unnamed-var pattern) (fresh-variable machine))
+                   ((is-var pattern)
+                    (or (car (rassoc pattern (variable-map-pairs map)))
+                        (let ((fresh (fresh-variable machine)))
+                          (push (cons fresh pattern) (variable-map-pairs map))
+                          fresh)))
+                   ((consp pattern)
+                    (let* ((head (car pattern))
+                           (tail (cdr pattern))
+                           (new-head (walk head))
+                           (new-tail (if (lazy-tail-p tail) tail (walk tail))))
+                      (if (and (eq head new-head) (eq tail new-tail))
+                          pattern
+                          (cons new-head new-tail))))
+                   (t pattern))))
+    (walk pattern)))
+
+;;; The standard order of terms, for setof and sorting: unbound variables
+;;; (oldest first), then numbers (by value), characters, symbols (by name,
+;;; then package name), strings, conses (by car, then cdr), and last any
+;;; other object, all of which rank the same (sorting keeps them in the
+;;; order they came).
+
+(defun term-class (term)
+  "The rank of TERM's kind in the standard order."
+  (typecase term
+    (logic-variable 0)
+    (real 1)
+    (character 2)
+    (symbol 3)
+    (string 4)
+    (cons 5)
+    (t 6)))
+
+(defun compare-terms (lhs rhs)
+  "-1, 0 or 1 as LHS comes before, ranks the same as, or comes after RHS in
+the standard order of terms."
+  (let ((lhs (deref lhs)) (rhs (deref rhs)))
+    (if (eq lhs rhs)
+        0
+        (let ((lhs-class (term-class lhs)) (rhs-class (term-class rhs)))
+          (cond ((< lhs-class rhs-class) -1)
+                ((> lhs-class rhs-class) 1)
+                (t
+                 (flet ((by (less-p)
+                          (cond ((funcall less-p lhs rhs) -1)
+                                ((funcall less-p rhs lhs) 1)
+                                (t 0))))
+                   (case lhs-class
+                     (0 (by (lambda (a b) (< (lvar-serial a) (lvar-serial b)))))
+                     (1 (by #'<))
+                     (2 (by #'char<))
+                     (3 (let ((by-name (by (lambda (a b) (string< (symbol-name a) (symbol-name b))))))
+                          (if (/= by-name 0)
+                              by-name
+                              (by (lambda (a b)
+                                    (string< (let ((package (symbol-package a)))
+                                               (if package (package-name package) ""))
+                                             (let ((package (symbol-package b)))
+                                               (if package (package-name package) ""))))))))
+                     (4 (by #'string<))
+                     (5 (let ((by-car (compare-terms (car lhs) (car rhs))))
+                          (if (/= by-car 0)
+                              by-car
+                              (compare-terms (term-cdr lhs) (term-cdr rhs)))))
+                     (t 0)))))))))
+
+(defun term-equal-p (lhs rhs)
+  "True when the terms LHS and RHS are identical: the same unbound variables
+where they have variables, EQUAL atoms elsewhere."
+  (let ((lhs (deref lhs)) (rhs (deref rhs)))
+    (cond ((eq lhs rhs) t)
+          ((and (consp lhs) (consp rhs))
+           (and (term-equal-p (car lhs) (car rhs))
+                (term-equal-p (term-cdr lhs) (term-cdr rhs))))
+          ((or (consp lhs) (consp rhs) (logic-variable-p lhs) (logic-variable-p rhs)) nil)
+          (t (equal lhs rhs)))))
+
+(defun term-variant-p (lhs rhs)
+  "True when LHS and RHS are the same term up to a one-to-one renaming of
+their unbound variables."
+  (let ((renaming '()))
+    (labels ((walk (lhs rhs)
+               (let ((lhs (deref lhs)) (rhs (deref rhs)))
+                 (cond ((and (logic-variable-p lhs) (logic-variable-p rhs))
+                        (let ((left (assoc lhs renaming)) (right (rassoc rhs renaming)))
+                          (cond ((or left right) (and (eq left right)))
+                                (t (push (cons lhs rhs) renaming) t))))
+                       ((and (consp lhs) (consp rhs))
+                        (and (walk (car lhs) (car rhs))
+                             (walk (term-cdr lhs) (term-cdr rhs))))
+                       ((or (consp lhs) (consp rhs) (logic-variable-p lhs) (logic-variable-p rhs))
+                        nil)
+                       (t (equal lhs rhs))))))
+      (walk lhs rhs))))
+
+(defun sort-terms (terms)
+  "TERMS in the standard order, duplicates (identical terms) removed, the
+first of equal-ranking terms kept first."
+  (let ((sorted (stable-sort (copy-list terms) (lambda (a b) (minusp (compare-terms a b)))))
+        (result '()))
+    ;; Terms that rank the same are adjacent; among them, drop the ones
+    ;; identical to one already kept.
+    (loop with run = '()
+          for (term . more) on sorted
+          do (unless (member term run :test #'term-equal-p)
+               (push term run)
+               (push term result))
+             (when (or (null more) (/= 0 (compare-terms term (first more))))
+               (setf run '())))
+    (nreverse result)))
