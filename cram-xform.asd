@@ -164,7 +164,10 @@ Lisp-side indexes."
                (:file "robot-state")
                (:file "inverse-kinematics")
                (:file "object-types")
-               (:file "grasps")))
+               (:file "grasps")
+               (:file "kitchen")
+               (:file "world-robot")
+               (:file "reachability")))
 
 (defsystem "cram-xform/plans"
   :description "Action groundings and the pick-and-place plans (nicknames exe
@@ -377,7 +380,9 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "arms")
                (:file "inverse-kinematics")
                (:file "object-types")
-               (:file "grasps")))
+               (:file "grasps")
+               (:file "world-robot")
+               (:file "reachability")))
 
 (defsystem "cram-xform/tests/plans"
   :description "Tests of the plans layer."

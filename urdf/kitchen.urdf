@@ -31,8 +31,8 @@
 
   <!-- The floor, its top at z 0. -->
   <link name="floor">
-    <visual><origin xyz="-0.0637 0.675 -0.01"/><geometry><box size="3.8725 4.65 0.02"/></geometry><material name="floor"/></visual>
-    <collision><origin xyz="-0.0637 0.675 -0.01"/><geometry><box size="3.8725 4.65 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.0637 0.5 -0.01"/><geometry><box size="3.8725 5 0.02"/></geometry><material name="floor"/></visual>
+    <collision><origin xyz="-0.0637 0.5 -0.01"/><geometry><box size="3.8725 5 0.02"/></geometry></collision>
   </link>
 
   <joint name="walls_joint" type="fixed">
@@ -41,16 +41,16 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
 
-  <!-- The walls: behind the counters (x 1.82), at y -1.65 and y 3.0, and behind the island (x -2.0). -->
+  <!-- The walls: behind the counters (x 1.82), at y -2.0 and y 3.0, and behind the island (x -2.0). -->
   <link name="walls">
-    <visual name="back_wall"><origin xyz="1.8475 0.675 1"/><geometry><box size="0.05 4.65 2"/></geometry><material name="wall"/></visual>
-    <visual name="right_wall"><origin xyz="-0.0887 -1.675 1"/><geometry><box size="3.9225 0.05 2"/></geometry><material name="wall"/></visual>
+    <visual name="back_wall"><origin xyz="1.8475 0.5 1"/><geometry><box size="0.05 5 2"/></geometry><material name="wall"/></visual>
+    <visual name="right_wall"><origin xyz="-0.0887 -2.025 1"/><geometry><box size="3.9225 0.05 2"/></geometry><material name="wall"/></visual>
     <visual name="left_wall"><origin xyz="-0.0887 3.025 1"/><geometry><box size="3.9225 0.05 2"/></geometry><material name="wall"/></visual>
-    <visual name="front_wall"><origin xyz="-2.025 0.675 1"/><geometry><box size="0.05 4.65 2"/></geometry><material name="wall"/></visual>
-    <collision name="back_wall"><origin xyz="1.8475 0.675 1"/><geometry><box size="0.05 4.65 2"/></geometry></collision>
-    <collision name="right_wall"><origin xyz="-0.0887 -1.675 1"/><geometry><box size="3.9225 0.05 2"/></geometry></collision>
+    <visual name="front_wall"><origin xyz="-2.025 0.5 1"/><geometry><box size="0.05 5 2"/></geometry><material name="wall"/></visual>
+    <collision name="back_wall"><origin xyz="1.8475 0.5 1"/><geometry><box size="0.05 5 2"/></geometry></collision>
+    <collision name="right_wall"><origin xyz="-0.0887 -2.025 1"/><geometry><box size="3.9225 0.05 2"/></geometry></collision>
     <collision name="left_wall"><origin xyz="-0.0887 3.025 1"/><geometry><box size="3.9225 0.05 2"/></geometry></collision>
-    <collision name="front_wall"><origin xyz="-2.025 0.675 1"/><geometry><box size="0.05 4.65 2"/></geometry></collision>
+    <collision name="front_wall"><origin xyz="-2.025 0.5 1"/><geometry><box size="0.05 5 2"/></geometry></collision>
   </link>
 
   <joint name="sink_area_joint" type="fixed">

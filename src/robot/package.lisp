@@ -29,4 +29,11 @@
    #:grasp-closing #:grasp-holding-opening
    #:object-type-grasps #:find-grasp #:grasp-orientation #:grasp-pose #:pre-grasp-pose
    #:grasp-poses #:grasp-gripper-opening #:lifted #:object-relative->map
-   #:tray-slot-pose))
+   #:tray-slot-pose
+   ;; kitchen.lisp
+   #:*kitchen-urdf-pathname* #:kitchen-description #:*sink-counter-top* #:*kitchen-island-surface*
+   #:*fridge-door-joint* #:*fridge-shelves* #:surface-top-height
+   ;; world-robot.lisp
+   #:*robot-name* #:*kitchen-name* #:spawn-pr2 #:spawn-kitchen #:*static-object-types* #:spawn-object #:robot-camera
+   ;; reachability.lisp
+   #:*collision-free-attempts* #:with-joint-states #:configuration-collisions #:reachable-p))

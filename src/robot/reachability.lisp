@@ -1,0 +1,65 @@
+;;;; Reachability: IK solutions for an arm that also leave the robot free of collisions in its world.
+
+(in-package #:cram-xform.robot)
+
+(defparameter *collision-free-attempts* 5
+  "How many IK solutions `reachable-p' tries before it gives up on collisions:
+the PR2's arms are redundant, so another seed may find another elbow.")
+
+(defun call-with-joint-states (robot joint-states function)
+  "Call FUNCTION with the btr ROBOT's joints set to JOINT-STATES (an alist), and
+put them back afterwards."
+  (let ((saved (btr:joint-states robot)))
+    (btr:set-robot-state-from-joints joint-states robot)
+    (unwind-protect (funcall function)
+      (btr:set-robot-state-from-joints saved robot))))
+
+(defmacro with-joint-states ((robot joint-states) &body body)
+  "Run BODY with the btr ROBOT's joints at JOINT-STATES, restored afterwards."
+  `(call-with-joint-states ,robot ,joint-states (lambda () ,@body)))
+
+(defun random-arm-seed (arm)
+  "Random joint values within the limits for ARM, as a double-vector."
+  (let ((model (pr2-kinematic-model)))
+    (ffi:double-vector
+     (mapcar (lambda (name)
+               (let ((index (ffi:kinematic-variable-index model name)))
+                 (if (= 1 (sbit (ffi:kinematic-model-continuous model) index))
+                     (- (random (* 2 pi)) pi)
+                     (let ((lower (aref (ffi:kinematic-model-lower-limits model) index))
+                           (upper (aref (ffi:kinematic-model-upper-limits model) index)))
+                       (+ lower (random (- upper lower)))))))
+             (arm-joint-names arm)))))
+
+(defun configuration-collisions (robot joint-states &key allowed-collisions (world (btr:world robot)))
+  "The collisions (robot-link object object-link) of the btr ROBOT with the other
+objects of WORLD when its joints are at JOINT-STATES, leaving out what
+ALLOWED-COLLISIONS allows (see btr:robot-collisions) and the objects attached
+to ROBOT."
+  (with-joint-states (robot joint-states)
+    (let ((attached (mapcar (lambda (name) (btr:find-object name world))
+                            (btr:attached-objects robot))))
+      (remove-if (lambda (collision) (member (second collision) attached))
+                 (btr:robot-collisions robot :allowed-collisions allowed-collisions
+                                             :world world)))))
+
+(defun reachable-p (robot arm goal-pose &key seed torso allowed-collisions
+                                          (attempts *collision-free-attempts*))
+  "Joint states that put ARM's tool frame at GOAL-POSE (as `ik' takes it) with the
+btr ROBOT touching nothing in its world but what ALLOWED-COLLISIONS allows.
+Tries up to ATTEMPTS IK solutions, the first from SEED (or ROBOT's arm), the
+others from random seeds.  Returns the joint states (an alist of the arm and
+torso joints) and NIL; or NIL, the reason (:out-of-reach, :joint-limits,
+:not-converged or :collision) and, for :collision, the last collisions found."
+  (let ((collisions '()))
+    (dotimes (attempt attempts)
+      (multiple-value-bind (solution reason)
+          (ik robot arm goal-pose :seed (if (zerop attempt) seed (random-arm-seed arm))
+                                  :torso torso)
+        (unless solution
+          (return-from reachable-p (values nil reason)))
+        (setf collisions (configuration-collisions robot solution
+                                                   :allowed-collisions allowed-collisions))
+        (unless collisions
+          (return-from reachable-p (values solution nil)))))
+    (values nil :collision collisions)))
