@@ -167,6 +167,7 @@ Lisp-side indexes."
                (:file "grasps")
                (:file "kitchen")
                (:file "world-robot")
+               (:file "grippers")
                (:file "reachability")))
 
 (defsystem "cram-xform/plans"
@@ -382,6 +383,7 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "object-types")
                (:file "grasps")
                (:file "world-robot")
+               (:file "grippers")
                (:file "reachability")))
 
 (defsystem "cram-xform/tests/plans"

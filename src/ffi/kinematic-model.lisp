@@ -52,6 +52,9 @@
       (documentation 'kinematic-chain-variables 'function)
       "The model variable index of each chain variable, from base to tip.")
 
+(setf (documentation 'kinematic-model-p 'function) "True for a `kinematic-model'."
+      (documentation 'kinematic-chain-p 'function) "True for a `kinematic-chain'.")
+
 (defun live-handle (model)
   "MODEL's handle; an error when MODEL was destroyed."
   (let ((handle (kinematic-model-handle model)))

@@ -185,6 +185,18 @@ that computes their poses."
       (documentation 'urdf-description-kinematic-model 'function)
       "The `kinematic-model' of this URDF.")
 
+(setf (documentation 'urdf-error-file 'function)
+      "The URDF file (or the name of the URDF string) the `urdf-error' is about."
+      (documentation 'urdf-parse-error-parser-message 'function)
+      "What urdfdom logged about the URDF it refused."
+      (documentation 'urdf-missing-meshes-error-missing-meshes 'function)
+      "The `urdf-missing-mesh'es the URDF names that are not there."
+      (documentation 'urdf-description-p 'function) "True for a `urdf-description'."
+      (documentation 'urdf-link-p 'function) "True for a `urdf-link'."
+      (documentation 'urdf-joint-p 'function) "True for a `urdf-joint'."
+      (documentation 'urdf-geometry-p 'function) "True for a `urdf-geometry'."
+      (documentation 'urdf-missing-mesh-p 'function) "True for a `urdf-missing-mesh'.")
+
 (defun describe-missing-mesh (missing)
   "One line saying which mesh MISSING is and where it was looked for."
   (format nil "~a (link ~a, ~(~a~)), looked for ~{~a~^, ~}"

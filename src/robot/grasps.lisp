@@ -23,7 +23,8 @@
   (closing nil :type cl-tf:3d-vector)
   (holding-opening 0d0 :type double-float))
 
-(setf (documentation 'grasp-object-type 'function) "The object type the grasp is for."
+(setf (documentation 'grasp-p 'function) "True for a `grasp'."
+      (documentation 'grasp-object-type 'function) "The object type the grasp is for."
       (documentation 'grasp-name 'function)
       "The grasp's name: :front, :back, :top or :rim."
       (documentation 'grasp-position 'function)

@@ -35,5 +35,8 @@
    #:*fridge-door-joint* #:*fridge-shelves* #:surface-top-height
    ;; world-robot.lisp
    #:*robot-name* #:*kitchen-name* #:spawn-pr2 #:spawn-kitchen #:*static-object-types* #:spawn-object #:robot-camera
+   ;; grippers.lisp
+   #:set-gripper-opening #:open-gripper #:close-gripper #:gripper-object #:hold-object
+   #:release-object
    ;; reachability.lisp
    #:*collision-free-attempts* #:with-joint-states #:configuration-collisions #:reachable-p))

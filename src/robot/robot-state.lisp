@@ -14,7 +14,8 @@ variables of its kinematic model."
   (base-pose (cl-tf:make-identity-pose) :type cl-tf:pose)
   (joint-positions (make-array 0 :element-type 'double-float) :type ffi:double-vector))
 
-(setf (documentation 'robot-state-base-pose 'function)
+(setf (documentation 'robot-state-p 'function) "True for a `robot-state'."
+      (documentation 'robot-state-base-pose 'function)
       "The pose of the robot state's base_footprint in the map."
       (documentation 'robot-state-joint-positions 'function)
       "The robot state's joint positions, one per variable of the PR2's kinematic model.")
