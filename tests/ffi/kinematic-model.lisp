@@ -136,3 +136,13 @@
   (let ((model (arm-model)))
     (cram-xform.ffi:destroy-kinematic-model model)
     (signals cram-xform.ffi:invalid-handle-error (cram-xform.ffi:compute-link-poses model '(0 0)))))
+
+(test the-c-api-refuses-handles-of-the-wrong-kind
+  (let* ((model (arm-model))
+         (handle (cram-xform.ffi::kinematic-model-handle model)))
+    (cffi:with-foreign-objects ((links :int32) (joints :int32) (missing :int32))
+      ;; A kinematic model's handle is no URDF model's, and a made-up one is nobody's.
+      (signals cram-xform.ffi:invalid-handle-error
+        (cram-xform.ffi:check-status (cram-xform.ffi::%urdf-counts handle links joints missing)))
+      (signals cram-xform.ffi:invalid-handle-error
+        (cram-xform.ffi:check-status (cram-xform.ffi::%kinematic-counts 12345 links joints))))))
