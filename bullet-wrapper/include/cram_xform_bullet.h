@@ -59,7 +59,10 @@ CXB_API cxb_status cxb_live_object_count(int64_t *out_count);
  * drops that handle; bodies keep the shape they were made with.
  * Bodies are kept in the order they were created; the simulation visits them
  * in that order after cxb_world_reset_simulation, so a world restored to a
- * state and reset simulates exactly as it did from that state before. */
+ * state and reset simulates exactly as it did from that state before.
+ * The functions of this section and of rendering mask the caller's floating
+ * point traps while they compute (and restore them), so they may be called
+ * with traps enabled, as from SBCL. */
 
 /* Body kinds. */
 enum cxb_body_kind {
@@ -264,9 +267,12 @@ CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, 
 /* The first body the ray FROM -> TO (3 doubles each) hits. */
 CXB_API cxb_status cxb_world_ray_test(cxb_handle world, const double *from, const double *to,
                                       cxb_ray_hit *out_hit);
-/* COUNT rays in one call: ray i runs from RAYS[6i..6i+2] to RAYS[6i+3..6i+5]. */
+/* COUNT rays in one call: ray i runs from RAYS[6i..6i+2] to RAYS[6i+3..6i+5];
+ * OUT_BODIES[i] receives the body it hits first (0: none) and
+ * OUT_HITS[7i..7i+6] the hit point x y z, the normal there x y z and the
+ * fraction (zeros and 1 when it hits nothing). */
 CXB_API cxb_status cxb_world_ray_test_batch(cxb_handle world, int32_t count, const double *rays,
-                                            cxb_ray_hit *out_hits);
+                                            cxb_handle *out_bodies, double *out_hits);
 /* ---- end of physics ---- */
 
 /* ---- rendering (physics owner) ---- */

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 
+#include "float_traps.hpp"
 #include "physics_objects.hpp"
 #include "physics_shapes.hpp"
 
@@ -65,6 +66,7 @@ extern "C" {
 
 CXB_API cxb_status cxb_mesh_load(const char *path, const double *scale, cxb_handle *out_mesh) {
   return guarded("cxb_mesh_load", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!path || !out_mesh)
       return fail(CXB_INVALID_ARGUMENT, "cxb_mesh_load: path or out_mesh is null");
     const double unit_scale[3] = {1, 1, 1};
@@ -137,6 +139,7 @@ CXB_API cxb_status cxb_mesh_get_aabb(cxb_handle mesh_handle, double *out_aabb) {
 
 CXB_API cxb_status cxb_shape_create_triangle_mesh(cxb_handle mesh_handle, cxb_handle *out_shape) {
   return guarded("cxb_shape_create_triangle_mesh", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     std::shared_ptr<Mesh> mesh = find_mesh("cxb_shape_create_triangle_mesh", mesh_handle);
     if (!mesh) return CXB_INVALID_HANDLE;
     auto shape = std::make_shared<Shape>();
@@ -160,6 +163,7 @@ CXB_API cxb_status cxb_shape_create_triangle_mesh(cxb_handle mesh_handle, cxb_ha
 
 CXB_API cxb_status cxb_shape_create_mesh_hull(cxb_handle mesh_handle, cxb_handle *out_shape) {
   return guarded("cxb_shape_create_mesh_hull", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     std::shared_ptr<Mesh> mesh = find_mesh("cxb_shape_create_mesh_hull", mesh_handle);
     if (!mesh) return CXB_INVALID_HANDLE;
     btConvexHullComputer hull;

@@ -1,6 +1,7 @@
 // physics_bodies.cpp -- rigid bodies: kinds, mass, poses, velocities, states, activation, collision filters.
 #include <algorithm>
 
+#include "float_traps.hpp"
 #include "physics_objects.hpp"
 
 namespace cxb {
@@ -104,6 +105,7 @@ extern "C" {
 CXB_API cxb_status cxb_body_create(cxb_handle world_handle, cxb_handle shape_handle, int32_t kind,
                                    double mass, const double *pose, cxb_handle *out_body) {
   return guarded("cxb_body_create", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_body_create";
     World *world = find_world(where, world_handle);
     if (!world) return CXB_INVALID_HANDLE;
@@ -140,6 +142,7 @@ CXB_API cxb_status cxb_body_create(cxb_handle world_handle, cxb_handle shape_han
 
 CXB_API cxb_status cxb_body_destroy(cxb_handle body_handle) {
   return guarded("cxb_body_destroy", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!body_table.take(body_handle)) return invalid_handle("cxb_body_destroy", "body", body_handle);
     return CXB_OK;
   });
@@ -157,6 +160,7 @@ CXB_API cxb_status cxb_body_get_world(cxb_handle body_handle, cxb_handle *out_wo
 
 CXB_API cxb_status cxb_body_get_pose(cxb_handle body_handle, double *out_pose) {
   return guarded("cxb_body_get_pose", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     Body *body = find_body("cxb_body_get_pose", body_handle);
     if (!body) return CXB_INVALID_HANDLE;
     if (!out_pose) return null_argument("cxb_body_get_pose");
@@ -167,6 +171,7 @@ CXB_API cxb_status cxb_body_get_pose(cxb_handle body_handle, double *out_pose) {
 
 CXB_API cxb_status cxb_body_set_pose(cxb_handle body_handle, const double *pose) {
   return guarded("cxb_body_set_pose", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     Body *body = find_body("cxb_body_set_pose", body_handle);
     if (!body) return CXB_INVALID_HANDLE;
     btTransform transform;
@@ -178,6 +183,7 @@ CXB_API cxb_status cxb_body_set_pose(cxb_handle body_handle, const double *pose)
 
 CXB_API cxb_status cxb_bodies_get_poses(int32_t count, const cxb_handle *bodies, double *out_poses) {
   return guarded("cxb_bodies_get_poses", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_bodies_get_poses";
     if (count < 0 || (count > 0 && (!bodies || !out_poses))) return null_argument(where);
     std::vector<Body *> found;
@@ -190,6 +196,7 @@ CXB_API cxb_status cxb_bodies_get_poses(int32_t count, const cxb_handle *bodies,
 
 CXB_API cxb_status cxb_bodies_set_poses(int32_t count, const cxb_handle *bodies, const double *poses) {
   return guarded("cxb_bodies_set_poses", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_bodies_set_poses";
     if (count < 0 || (count > 0 && (!bodies || !poses))) return null_argument(where);
     std::vector<Body *> found;
@@ -226,6 +233,7 @@ CXB_API cxb_status cxb_bodies_get_states(int32_t count, const cxb_handle *bodies
 CXB_API cxb_status cxb_bodies_set_states(int32_t count, const cxb_handle *bodies,
                                          const double *states) {
   return guarded("cxb_bodies_set_states", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_bodies_set_states";
     if (count < 0 || (count > 0 && (!bodies || !states))) return null_argument(where);
     std::vector<Body *> found;
@@ -300,6 +308,7 @@ CXB_API cxb_status cxb_body_get_kind(cxb_handle body_handle, int32_t *out_kind) 
 
 CXB_API cxb_status cxb_body_set_kind(cxb_handle body_handle, int32_t kind) {
   return guarded("cxb_body_set_kind", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_body_set_kind";
     Body *body = find_body(where, body_handle);
     if (!body) return CXB_INVALID_HANDLE;
@@ -328,6 +337,7 @@ CXB_API cxb_status cxb_body_get_mass(cxb_handle body_handle, double *out_mass) {
 
 CXB_API cxb_status cxb_body_set_mass(cxb_handle body_handle, double mass) {
   return guarded("cxb_body_set_mass", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_body_set_mass";
     Body *body = find_body(where, body_handle);
     if (!body) return CXB_INVALID_HANDLE;
@@ -399,6 +409,7 @@ CXB_API cxb_status cxb_body_get_collision_filter(cxb_handle body_handle, int32_t
 CXB_API cxb_status cxb_body_set_collision_filter(cxb_handle body_handle, int32_t group,
                                                  int32_t mask) {
   return guarded("cxb_body_set_collision_filter", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     Body *body = find_body("cxb_body_set_collision_filter", body_handle);
     if (!body) return CXB_INVALID_HANDLE;
     body->remove_from_world();
@@ -412,6 +423,7 @@ CXB_API cxb_status cxb_body_set_collision_filter(cxb_handle body_handle, int32_t
 
 CXB_API cxb_status cxb_body_get_aabb(cxb_handle body_handle, double *out_aabb) {
   return guarded("cxb_body_get_aabb", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     Body *body = find_body("cxb_body_get_aabb", body_handle);
     if (!body) return CXB_INVALID_HANDLE;
     if (!out_aabb) return null_argument("cxb_body_get_aabb");
@@ -425,6 +437,7 @@ CXB_API cxb_status cxb_body_get_aabb(cxb_handle body_handle, double *out_aabb) {
 
 CXB_API cxb_status cxb_bodies_get_aabbs(int32_t count, const cxb_handle *bodies, double *out_aabbs) {
   return guarded("cxb_bodies_get_aabbs", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_bodies_get_aabbs";
     if (count < 0 || (count > 0 && (!bodies || !out_aabbs))) return null_argument(where);
     std::vector<Body *> found;

@@ -1,6 +1,7 @@
 // physics_queries.cpp -- contacts (one body, pairs, all pairs, batched), closest points and ray tests.
 #include <algorithm>
 
+#include "float_traps.hpp"
 #include "physics_objects.hpp"
 
 namespace cxb {
@@ -187,6 +188,7 @@ extern "C" {
 CXB_API cxb_status cxb_body_contacts(cxb_handle body_handle, double max_distance, int32_t capacity,
                                      cxb_contact *out_contacts, int32_t *out_count) {
   return guarded("cxb_body_contacts", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_body_contacts";
     Body *body = find_body(where, body_handle);
     if (!body) return CXB_INVALID_HANDLE;
@@ -202,6 +204,7 @@ CXB_API cxb_status cxb_body_pair_contacts(cxb_handle body_a, cxb_handle body_b, 
                                           int32_t capacity, cxb_contact *out_contacts,
                                           int32_t *out_count) {
   return guarded("cxb_body_pair_contacts", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_body_pair_contacts";
     Body *a, *b;
     if (!find_pair(where, body_a, body_b, &a, &b)) return cxb_status(CXB_INVALID_HANDLE);
@@ -217,6 +220,7 @@ CXB_API cxb_status cxb_body_closest_points(cxb_handle body_a, cxb_handle body_b,
                                            double max_distance, cxb_contact *out_contact,
                                            int32_t *out_found) {
   return guarded("cxb_body_closest_points", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_body_closest_points";
     Body *a, *b;
     if (!find_pair(where, body_a, body_b, &a, &b)) return cxb_status(CXB_INVALID_HANDLE);
@@ -238,6 +242,7 @@ CXB_API cxb_status cxb_body_closest_points(cxb_handle body_a, cxb_handle body_b,
 CXB_API cxb_status cxb_world_contacts(cxb_handle world_handle, double max_distance, int32_t capacity,
                                       cxb_contact *out_contacts, int32_t *out_count) {
   return guarded("cxb_world_contacts", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_world_contacts";
     World *world = find_world(where, world_handle);
     if (!world) return CXB_INVALID_HANDLE;
@@ -262,6 +267,7 @@ CXB_API cxb_status cxb_world_contacts(cxb_handle world_handle, double max_distan
 CXB_API cxb_status cxb_bodies_contact_test(int32_t count, const cxb_handle *bodies, double margin,
                                            int32_t *out_in_contact) {
   return guarded("cxb_bodies_contact_test", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_bodies_contact_test";
     if (count < 0 || (count > 0 && (!bodies || !out_in_contact)))
       return fail(CXB_INVALID_ARGUMENT, "%s: a null pointer or a negative count", where);
@@ -282,6 +288,7 @@ CXB_API cxb_status cxb_body_pairs_contact_test(int32_t count, const cxb_handle *
                                                const cxb_handle *bodies_b, double margin,
                                                int32_t *out_in_contact) {
   return guarded("cxb_body_pairs_contact_test", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_body_pairs_contact_test";
     if (count < 0 || (count > 0 && (!bodies_a || !bodies_b || !out_in_contact)))
       return fail(CXB_INVALID_ARGUMENT, "%s: a null pointer or a negative count", where);
@@ -301,6 +308,7 @@ CXB_API cxb_status cxb_body_pairs_contact_test(int32_t count, const cxb_handle *
 CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, double margin,
                                        int32_t capacity, cxb_handle *out_pairs, int32_t *out_count) {
   return guarded("cxb_bodies_touching", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_bodies_touching";
     if (count < 0 || capacity < 0 || !out_count || (count > 0 && !bodies) ||
         (capacity > 0 && !out_pairs))
@@ -329,6 +337,7 @@ CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, 
 CXB_API cxb_status cxb_world_ray_test(cxb_handle world_handle, const double *from, const double *to,
                                       cxb_ray_hit *out_hit) {
   return guarded("cxb_world_ray_test", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     World *world = find_world("cxb_world_ray_test", world_handle);
     if (!world) return CXB_INVALID_HANDLE;
     if (!from || !to || !out_hit || !finite_values(from, 3) || !finite_values(to, 3))
@@ -340,15 +349,25 @@ CXB_API cxb_status cxb_world_ray_test(cxb_handle world_handle, const double *fro
 }
 
 CXB_API cxb_status cxb_world_ray_test_batch(cxb_handle world_handle, int32_t count,
-                                            const double *rays, cxb_ray_hit *out_hits) {
+                                            const double *rays, cxb_handle *out_bodies,
+                                            double *out_hits) {
   return guarded("cxb_world_ray_test_batch", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     World *world = find_world("cxb_world_ray_test_batch", world_handle);
     if (!world) return CXB_INVALID_HANDLE;
-    if (count < 0 || (count > 0 && (!rays || !out_hits)))
+    if (count < 0 || (count > 0 && (!rays || !out_bodies || !out_hits)))
       return fail(CXB_INVALID_ARGUMENT, "cxb_world_ray_test_batch: a null pointer or a negative count");
     if (!finite_values(rays, 6 * count))
       return fail(CXB_INVALID_ARGUMENT, "cxb_world_ray_test_batch: a ray point is not finite");
-    for (int32_t i = 0; i < count; ++i) ray_test(world, rays + 6 * i, out_hits + i);
+    for (int32_t i = 0; i < count; ++i) {
+      cxb_ray_hit hit;
+      ray_test(world, rays + 6 * i, &hit);
+      out_bodies[i] = hit.body;
+      double *out = out_hits + 7 * i;
+      std::copy(hit.position, hit.position + 3, out);
+      std::copy(hit.normal, hit.normal + 3, out + 3);
+      out[6] = hit.fraction;
+    }
     return CXB_OK;
   });
 }

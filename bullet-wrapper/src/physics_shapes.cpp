@@ -1,4 +1,5 @@
 // physics_shapes.cpp -- collision shapes: primitives, planes, convex hulls and compounds.
+#include "float_traps.hpp"
 #include "physics_objects.hpp"
 #include "physics_shapes.hpp"
 
@@ -69,6 +70,7 @@ extern "C" {
 
 CXB_API cxb_status cxb_shape_create_box(const double *half_extents, cxb_handle *out_shape) {
   return guarded("cxb_shape_create_box", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!half_extents || !positive(half_extents[0]) || !positive(half_extents[1]) ||
         !positive(half_extents[2]))
       return fail(CXB_INVALID_ARGUMENT, "cxb_shape_create_box: half extents must be positive");
@@ -80,6 +82,7 @@ CXB_API cxb_status cxb_shape_create_box(const double *half_extents, cxb_handle *
 
 CXB_API cxb_status cxb_shape_create_sphere(double radius, cxb_handle *out_shape) {
   return guarded("cxb_shape_create_sphere", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!positive(radius))
       return fail(CXB_INVALID_ARGUMENT, "cxb_shape_create_sphere: the radius %g must be positive",
                   radius);
@@ -90,6 +93,7 @@ CXB_API cxb_status cxb_shape_create_sphere(double radius, cxb_handle *out_shape)
 
 CXB_API cxb_status cxb_shape_create_cylinder(double radius, double length, cxb_handle *out_shape) {
   return guarded("cxb_shape_create_cylinder", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!positive(radius) || !positive(length))
       return fail(CXB_INVALID_ARGUMENT,
                   "cxb_shape_create_cylinder: radius %g and length %g must be positive", radius,
@@ -101,6 +105,7 @@ CXB_API cxb_status cxb_shape_create_cylinder(double radius, double length, cxb_h
 
 CXB_API cxb_status cxb_shape_create_capsule(double radius, double length, cxb_handle *out_shape) {
   return guarded("cxb_shape_create_capsule", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!positive(radius) || !(std::isfinite(length) && length >= 0))
       return fail(CXB_INVALID_ARGUMENT,
                   "cxb_shape_create_capsule: radius %g must be positive and length %g not negative",
@@ -113,6 +118,7 @@ CXB_API cxb_status cxb_shape_create_capsule(double radius, double length, cxb_ha
 CXB_API cxb_status cxb_shape_create_plane(const double *normal, double constant,
                                           cxb_handle *out_shape) {
   return guarded("cxb_shape_create_plane", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!normal || !finite_values(normal, 3) || !std::isfinite(constant))
       return fail(CXB_INVALID_ARGUMENT, "cxb_shape_create_plane: the normal or constant is not finite");
     btVector3 direction(normal[0], normal[1], normal[2]);
@@ -126,6 +132,7 @@ CXB_API cxb_status cxb_shape_create_plane(const double *normal, double constant,
 CXB_API cxb_status cxb_shape_create_convex_hull(const double *points, int32_t count,
                                                 cxb_handle *out_shape) {
   return guarded("cxb_shape_create_convex_hull", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!points || count < 1)
       return fail(CXB_INVALID_ARGUMENT,
                   "cxb_shape_create_convex_hull: needs at least one point (got %d)", count);
@@ -147,6 +154,7 @@ CXB_API cxb_status cxb_shape_create_compound(cxb_handle *out_shape) {
 CXB_API cxb_status cxb_shape_compound_add(cxb_handle compound_handle, cxb_handle child_handle,
                                           const double *pose) {
   return guarded("cxb_shape_compound_add", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_shape_compound_add";
     std::shared_ptr<Shape> compound = find_shape(where, compound_handle);
     if (!compound) return CXB_INVALID_HANDLE;
@@ -172,6 +180,7 @@ CXB_API cxb_status cxb_shape_compound_add(cxb_handle compound_handle, cxb_handle
 
 CXB_API cxb_status cxb_shape_get_aabb(cxb_handle shape_handle, const double *pose, double *out_aabb) {
   return guarded("cxb_shape_get_aabb", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     std::shared_ptr<Shape> shape = find_shape("cxb_shape_get_aabb", shape_handle);
     if (!shape) return CXB_INVALID_HANDLE;
     btTransform transform;

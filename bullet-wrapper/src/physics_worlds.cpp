@@ -1,6 +1,7 @@
 // physics_worlds.cpp -- worlds (create, destroy, gravity, step, reset), the physics handle tables and pose helpers.
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 
+#include "float_traps.hpp"
 #include "physics_objects.hpp"
 
 namespace cxb {
@@ -113,6 +114,7 @@ CXB_API cxb_status cxb_world_create(cxb_handle *out_world) {
 
 CXB_API cxb_status cxb_world_destroy(cxb_handle world_handle) {
   return guarded("cxb_world_destroy", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     std::unique_ptr<World> world = world_table.take(world_handle);
     if (!world) return invalid_handle("cxb_world_destroy", "world", world_handle);
     std::vector<Body *> bodies;
@@ -145,6 +147,7 @@ CXB_API cxb_status cxb_world_get_gravity(cxb_handle world_handle, double *out_gr
 
 CXB_API cxb_status cxb_world_step(cxb_handle world_handle, double time_step, int32_t steps) {
   return guarded("cxb_world_step", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     World *world = find_world("cxb_world_step", world_handle);
     if (!world) return CXB_INVALID_HANDLE;
     if (!(time_step > 0) || !std::isfinite(time_step) || steps < 0)
@@ -173,6 +176,7 @@ CXB_API cxb_status cxb_world_bodies(cxb_handle world_handle, int32_t capacity,
 
 CXB_API cxb_status cxb_world_reset_simulation(cxb_handle world_handle) {
   return guarded("cxb_world_reset_simulation", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     World *world = find_world("cxb_world_reset_simulation", world_handle);
     if (!world) return CXB_INVALID_HANDLE;
     // Removing every body drops its pairs and contact manifolds; a fresh

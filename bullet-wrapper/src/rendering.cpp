@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "float_traps.hpp"
 #include "physics_objects.hpp"
 #include "render_geometry.hpp"
 
@@ -378,6 +379,7 @@ CXB_API cxb_status cxb_body_set_visible(cxb_handle body_handle, int32_t visible)
 
 CXB_API cxb_status cxb_renderer_create(int32_t width, int32_t height, cxb_handle *out_renderer) {
   return guarded("cxb_renderer_create", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     if (!out_renderer) return fail(CXB_INVALID_ARGUMENT, "cxb_renderer_create: out_renderer is null");
     if (width < 1 || height < 1 || width > max_image_side || height > max_image_side)
       return fail(CXB_INVALID_ARGUMENT, "cxb_renderer_create: the size %dx%d is not in 1 .. %d",
@@ -397,6 +399,7 @@ CXB_API cxb_status cxb_renderer_create(int32_t width, int32_t height, cxb_handle
 
 CXB_API cxb_status cxb_renderer_destroy(cxb_handle renderer_handle) {
   return guarded("cxb_renderer_destroy", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     std::unique_ptr<Renderer> renderer = renderer_table.take(renderer_handle);
     if (!renderer) return invalid_handle("cxb_renderer_destroy", "renderer", renderer_handle);
     std::lock_guard<std::mutex> lock(renderer->mutex);
@@ -420,6 +423,7 @@ CXB_API cxb_status cxb_renderer_render(cxb_handle renderer_handle, cxb_handle wo
                                        const double *camera_values, int32_t outputs,
                                        int32_t only_object_id) {
   return guarded("cxb_renderer_render", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_renderer_render";
     Renderer *renderer;
     World *world;
@@ -495,6 +499,7 @@ CXB_API cxb_status cxb_renderer_object_visibility(cxb_handle renderer_handle, cx
                                                   int32_t capacity, int32_t *out_occluders,
                                                   cxb_visibility *out_visibility) {
   return guarded("cxb_renderer_object_visibility", [&]() -> cxb_status {
+    MaskedFloatTraps masked;
     const char *where = "cxb_renderer_object_visibility";
     Renderer *renderer;
     World *world;

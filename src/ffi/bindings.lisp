@@ -130,7 +130,7 @@
 (cffi:defcfun ("cxb_world_ray_test" %world-ray-test) :int32
   (world :uint64) (from :pointer) (to :pointer) (out-hit (:pointer (:struct ray-hit-info))))
 (cffi:defcfun ("cxb_world_ray_test_batch" %world-ray-test-batch) :int32
-  (world :uint64) (count :int32) (rays :pointer) (out-hits (:pointer (:struct ray-hit-info))))
+  (world :uint64) (count :int32) (rays :pointer) (out-bodies :pointer) (out-hits :pointer))
 
 ;;; ---- end of physics ----
 

@@ -41,15 +41,3 @@ VARIABLE, and return that handle."
   `(cffi:with-foreign-object (,variable :uint64)
      ,form
      (cffi:mem-ref ,variable :uint64)))
-
-(defmacro with-native-float-traps-masked (&body body)
-  "Run BODY, calls into bullet-wrapper, with the floating point traps masked:
-Bullet, assimp and Mesa compute with infinities and NaNs on purpose, and a trap
-inside them would unwind through C++ frames."
-  `(sb-int:with-float-traps-masked (:overflow :invalid :divide-by-zero :inexact :underflow)
-     ,@body))
-
-(defmacro check-native (form)
-  "`check-status' of FORM, a call into bullet-wrapper that computes, with the
-floating point traps masked."
-  `(with-native-float-traps-masked (check-status ,form)))

@@ -44,7 +44,7 @@
    #:world-contacts #:contact-flags #:bodies-contact-test #:body-pairs-contact-test
    #:bodies-touching
    #:ray-hit #:ray-hit-p #:ray-hit-body #:ray-hit-position #:ray-hit-normal #:ray-hit-fraction
-   #:ray-test #:ray-test-batch
+   #:ray-test #:ray-test-batch #:ray-batch-hit
    ;; rendering.lisp
    #:camera-array #:set-body-object-id #:body-object-id #:set-body-color #:set-body-visible
    #:renderer #:renderer-p #:renderer-handle #:renderer-width #:renderer-height

@@ -34,7 +34,7 @@
   (let ((values (to-double-array pose)))
     (with-double-pointers ((pointer values))
       (with-out-handle (out)
-        (check-native (%body-create (physics-world-handle world) (collision-shape-handle shape)
+        (check-status (%body-create (physics-world-handle world) (collision-shape-handle shape)
                                     (body-kind-code kind) (float mass 1d0) pointer out))))))
 
 (defun destroy-rigid-body (body)
@@ -106,7 +106,7 @@ each, which `set-bodies-states' restores bit for bit."
 
 (defun (setf body-kind) (kind body)
   "Make BODY KIND (:static, :dynamic or :kinematic), keeping its mass and pose."
-  (check-native (%body-set-kind body (body-kind-code kind)))
+  (check-status (%body-set-kind body (body-kind-code kind)))
   kind)
 
 (defun body-mass (body)
@@ -117,7 +117,7 @@ each, which `set-bodies-states' restores bit for bit."
 
 (defun (setf body-mass) (mass body)
   "Set the mass of BODY (its inertia follows from its shape)."
-  (check-native (%body-set-mass body (float mass 1d0)))
+  (check-status (%body-set-mass body (float mass 1d0)))
   mass)
 
 (defun set-body-material (body &key (friction 0.5d0) (rolling-friction 0d0) (restitution 0d0))

@@ -73,20 +73,20 @@ the buffer holds every contact; the list of `contact-point's."
   "The `contact-point's of BODY (always body A) with every other body nearer
 than MAX-DISTANCE (0: touching or penetrating)."
   (collect-contacts (lambda (capacity contacts count)
-                      (check-native (%body-contacts body (float max-distance 1d0) capacity
+                      (check-status (%body-contacts body (float max-distance 1d0) capacity
                                                     contacts count)))))
 
 (defun body-pair-contacts (body-a body-b &key (max-distance 0d0))
   "The `contact-point's between BODY-A and BODY-B nearer than MAX-DISTANCE."
   (collect-contacts (lambda (capacity contacts count)
-                      (check-native (%body-pair-contacts body-a body-b (float max-distance 1d0)
+                      (check-status (%body-pair-contacts body-a body-b (float max-distance 1d0)
                                                          capacity contacts count)))))
 
 (defun body-closest-points (body-a body-b &key (max-distance 1d0))
   "The `contact-point' of least distance between BODY-A and BODY-B when they
 are nearer than MAX-DISTANCE, else NIL."
   (cffi:with-foreign-objects ((contact '(:struct contact-info)) (found :int32))
-    (check-native (%body-closest-points body-a body-b (float max-distance 1d0) contact found))
+    (check-status (%body-closest-points body-a body-b (float max-distance 1d0) contact found))
     (when (plusp (cffi:mem-ref found :int32))
       (read-contact contact))))
 
@@ -94,7 +94,7 @@ are nearer than MAX-DISTANCE, else NIL."
   "The `contact-point's of all pairs of bodies of WORLD the simulation
 considers (collision groups and masks apply), nearer than MAX-DISTANCE."
   (collect-contacts (lambda (capacity contacts count)
-                      (check-native (%world-contacts (physics-world-handle world)
+                      (check-status (%world-contacts (physics-world-handle world)
                                                      (float max-distance 1d0) capacity
                                                      contacts count)))))
 
@@ -109,7 +109,7 @@ else 0.  One call into bullet-wrapper for all of them.  Returns FLAGS."
   (let ((flags (or flags (make-array (length bodies) :element-type '(signed-byte 32)))))
     (cffi:with-pointer-to-vector-data (handles bodies)
       (cffi:with-pointer-to-vector-data (results flags)
-        (check-native (%bodies-contact-test (length bodies) handles (float margin 1d0) results))))
+        (check-status (%bodies-contact-test (length bodies) handles (float margin 1d0) results))))
     flags))
 
 (defun body-pairs-contact-test (bodies-a bodies-b margin &optional flags)
@@ -122,7 +122,7 @@ when the two are nearer than MARGIN, else 0.  Returns FLAGS."
     (cffi:with-pointer-to-vector-data (handles-a bodies-a)
       (cffi:with-pointer-to-vector-data (handles-b bodies-b)
         (cffi:with-pointer-to-vector-data (results flags)
-          (check-native (%body-pairs-contact-test (length bodies-a) handles-a handles-b
+          (check-status (%body-pairs-contact-test (length bodies-a) handles-a handles-b
                                                   (float margin 1d0) results)))))
     flags))
 
@@ -133,7 +133,7 @@ MARGIN, as a list of (body . other) conses."
     (cffi:with-pointer-to-vector-data (handles bodies)
       (loop
         (cffi:with-foreign-objects ((pairs :uint64 (* 2 capacity)) (count :int32))
-          (check-native (%bodies-touching (length bodies) handles (float margin 1d0) capacity
+          (check-status (%bodies-touching (length bodies) handles (float margin 1d0) capacity
                                           pairs count))
           (let ((total (cffi:mem-ref count :int32)))
             (when (<= total capacity)
@@ -162,18 +162,30 @@ reals each) hits, or NIL."
         (end (to-double-array to)))
     (with-double-pointers ((start-pointer start) (end-pointer end))
       (cffi:with-foreign-object (hit '(:struct ray-hit-info))
-        (check-native (%world-ray-test (physics-world-handle world) start-pointer end-pointer hit))
+        (check-status (%world-ray-test (physics-world-handle world) start-pointer end-pointer hit))
         (read-ray-hit hit)))))
 
-(defun ray-test-batch (world rays)
+(defun ray-test-batch (world rays &optional bodies hits)
   "Cast every ray of RAYS (a double array, from x y z then to x y z per ray)
-in WORLD with one call into bullet-wrapper: a simple vector of a `ray-hit' or
-NIL per ray."
-  (let ((count (floor (length rays) 6)))
-    (with-double-pointers ((pointer rays))
-      (cffi:with-foreign-object (hits '(:struct ray-hit-info) (max count 1))
-        (check-native (%world-ray-test-batch (physics-world-handle world) count pointer hits))
-        (let ((results (make-array count)))
-          (dotimes (i count results)
-            (setf (svref results i)
-                  (read-ray-hit (cffi:mem-aptr hits '(:struct ray-hit-info) i)))))))))
+in WORLD with one call into bullet-wrapper.  Returns two values: BODIES, a
+`body-handle-array' of the body each ray hit first (0: none), and HITS, a
+double array of 7 per ray: the hit point, the normal there and the fraction
+of the ray (see `ray-batch-hit').  Both are made when not given."
+  (let* ((count (floor (length rays) 6))
+         (bodies (or bodies (make-array count :element-type '(unsigned-byte 64))))
+         (hits (or hits (make-double-array (* 7 count)))))
+    (assert (and (>= (length bodies) count) (>= (length hits) (* 7 count))) ()
+            "ray-test-batch: room for ~d results is needed." count)
+    (with-double-pointers ((ray-pointer rays) (hit-pointer hits))
+      (cffi:with-pointer-to-vector-data (body-pointer bodies)
+        (check-status (%world-ray-test-batch (physics-world-handle world) count ray-pointer
+                                             body-pointer hit-pointer))))
+    (values bodies hits)))
+
+(defun ray-batch-hit (bodies hits index)
+  "The `ray-hit' of ray INDEX of a `ray-test-batch' result BODIES and HITS, or NIL."
+  (let ((body (aref bodies index))
+        (start (* 7 index)))
+    (unless (zerop body)
+      (make-ray-hit body (subseq hits start (+ start 3)) (subseq hits (+ start 3) (+ start 6))
+                    (aref hits (+ start 6))))))

@@ -72,7 +72,7 @@ or, failing that, when it becomes garbage."
 
 (defun step-physics-world (world time-step &optional (steps 1))
   "Simulate STEPS steps of TIME-STEP seconds each in WORLD."
-  (check-native (%world-step (physics-world-handle world) (float time-step 1d0) steps)))
+  (check-status (%world-step (physics-world-handle world) (float time-step 1d0) steps)))
 
 (defun physics-world-bodies (world)
   "The handles of WORLD's bodies, in creation order, as a list."
@@ -88,7 +88,7 @@ or, failing that, when it becomes garbage."
 (defun reset-physics-simulation (world)
   "Make WORLD forget what its simulation remembers between steps, so that it
 simulates from its bodies' states alone."
-  (check-native (%world-reset-simulation (physics-world-handle world))))
+  (check-status (%world-reset-simulation (physics-world-handle world))))
 
 ;;; Shapes
 
@@ -145,7 +145,7 @@ simulates from its bodies' states alone."
   (let ((coordinates (to-double-array points)))
     (with-double-pointers ((pointer coordinates))
       (own-shape (with-out-handle (out)
-                   (check-native (%shape-create-convex-hull pointer (floor (length coordinates) 3)
+                   (check-status (%shape-create-convex-hull pointer (floor (length coordinates) 3)
                                                             out)))
                  :convex-hull))))
 
@@ -162,7 +162,7 @@ compound's frame."
   "Add the shape CHILD to the shape COMPOUND at POSE (7 reals)."
   (let ((values (to-double-array pose)))
     (with-double-pointers ((pointer values))
-      (check-native (%shape-compound-add (collision-shape-handle compound)
+      (check-status (%shape-compound-add (collision-shape-handle compound)
                                          (collision-shape-handle child) pointer))))
   compound)
 
@@ -171,7 +171,7 @@ compound's frame."
   (let ((values (to-double-array pose))
         (aabb (make-double-array 6)))
     (with-double-pointers ((pose-pointer values) (aabb-pointer aabb))
-      (check-native (%shape-get-aabb (collision-shape-handle shape) pose-pointer aabb-pointer)))
+      (check-status (%shape-get-aabb (collision-shape-handle shape) pose-pointer aabb-pointer)))
     aabb))
 
 ;;; Meshes
@@ -196,7 +196,7 @@ is missing or cannot be read."
         (name (namestring path)))
     (with-double-pointers ((pointer factors))
       (cffi:with-foreign-object (out :uint64)
-        (let ((status (with-native-float-traps-masked (%mesh-load name pointer out))))
+        (let ((status (%mesh-load name pointer out)))
           (cond ((zerop status))
                 ((member status '(3 4))
                  (error 'mesh-file-error :path name :function '%mesh-load
@@ -233,11 +233,11 @@ is missing or cannot be read."
 (defun make-triangle-mesh-shape (mesh)
   "A triangle mesh shape of MESH (for static and kinematic bodies)."
   (own-shape (with-out-handle (out)
-               (check-native (%shape-create-triangle-mesh (triangle-mesh-handle mesh) out)))
+               (check-status (%shape-create-triangle-mesh (triangle-mesh-handle mesh) out)))
              :triangle-mesh))
 
 (defun make-mesh-hull-shape (mesh)
   "The convex hull of MESH's vertices as a shape."
   (own-shape (with-out-handle (out)
-               (check-native (%shape-create-mesh-hull (triangle-mesh-handle mesh) out)))
+               (check-status (%shape-create-mesh-hull (triangle-mesh-handle mesh) out)))
              :mesh-hull))

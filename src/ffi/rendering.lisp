@@ -47,7 +47,7 @@
   "A new off-screen renderer of images WIDTH x HEIGHT, freed by
 `destroy-renderer' or, failing that, when it becomes garbage."
   (own-foreign-resource
-   (%make-renderer (with-out-handle (out) (check-native (%renderer-create width height out)))
+   (%make-renderer (with-out-handle (out) (check-status (%renderer-create width height out)))
                    width height)
    #'%renderer-destroy))
 
@@ -71,7 +71,7 @@
 into the images OUTPUTS lists (:rgb, :depth, :segmentation), drawing only the
 bodies of ONLY-OBJECT-ID when it is positive."
   (with-double-pointers ((pointer camera))
-    (check-native (%renderer-render (renderer-handle renderer) (physics-world-handle world)
+    (check-status (%renderer-render (renderer-handle renderer) (physics-world-handle world)
                                     pointer (render-outputs-code outputs) only-object-id))))
 
 (defun renderer-pixel-count (renderer)
@@ -114,7 +114,7 @@ the object ids occluding it, as three values."
       (let ((capacity 64))
         (loop
           (cffi:with-foreign-object (occluders :int32 capacity)
-            (check-native (%renderer-object-visibility (renderer-handle renderer)
+            (check-status (%renderer-object-visibility (renderer-handle renderer)
                                                        (physics-world-handle world) pointer
                                                        object-id capacity occluders visibility))
             (cffi:with-foreign-slots ((visible-pixels object-pixels occluder-count) visibility

@@ -1,0 +1,146 @@
+;;;; Benchmarks of the world layer: physics steps, contact and ray queries against a C++ peer, and visibility renders.
+
+(defpackage #:cram-xform.world.bench
+  (:use #:cl #:cram-xform.bench))
+
+(in-package #:cram-xform.world.bench)
+
+;;; Rates are per second of processor time: the machine is shared, and wall
+;;; time would count the other programs' work too.  Each figure is the best of
+;;; three measurements, ours and the peer's taken by turns, since what else
+;;; runs on the machine still moves single measurements by a third.  The
+;;; physics loops run on the scene of bullet-wrapper/bench/physics_peer.cpp,
+;;; through the ffi layer; the ratio is the peer's rate over ours, the cost of
+;;; our binding.
+
+(defparameter *rounds* 3
+  "How many times each figure is measured, ours and the peer's by turns.")
+
+(defparameter *seconds-per-measurement* 0.5d0
+  "The processor seconds of one measurement.")
+
+(defun processor-rate (thunk &key (operations-per-call 1) (minimum-seconds *seconds-per-measurement*))
+  "Operations per processor second of calling THUNK (OPERATIONS-PER-CALL each)
+for at least MINIMUM-SECONDS."
+  (funcall thunk)
+  (loop with start = (get-internal-run-time)
+        for calls from 1
+        do (funcall thunk)
+           (let ((elapsed (/ (- (get-internal-run-time) start) internal-time-units-per-second 1d0)))
+             (when (>= elapsed minimum-seconds)
+               (return (/ (* calls operations-per-call) elapsed))))))
+
+(defun peer-figures ()
+  "The figures one run of the C++ peer prints, as an alist (label . rate), or
+NIL when it is not built."
+  (let ((program (asdf:system-relative-pathname "cram-xform/world" "build/bench/physics_peer")))
+    (when (probe-file program)
+      (with-input-from-string (lines (uiop:run-program (list (namestring program)
+                                                             (princ-to-string
+                                                              *seconds-per-measurement*))
+                                                       :output :string))
+        (loop for line = (read-line lines nil)
+              while line
+              for colon = (position #\: line)
+              when (and colon (digit-char-p (char (string-left-trim " " (subseq line (1+ colon))) 0)))
+                collect (cons (subseq line 0 colon)
+                              (let ((*read-default-float-format* 'double-float))
+                                (read-from-string line t nil :start (1+ colon)))))))))
+
+(defun best-figures (measure)
+  "The best of `*rounds*' calls of MEASURE, each returning an alist (label .
+rate) of ours and the peer's figures, taken by turns with a run of the peer:
+an alist (label . best rate)."
+  (let ((best '()))
+    (dotimes (round *rounds* best)
+      (dolist (entry (append (funcall measure) (peer-figures)))
+        (let ((known (assoc (car entry) best :test #'string=)))
+          (if known
+              (setf (cdr known) (max (cdr known) (cdr entry)))
+              (push (cons (car entry) (cdr entry)) best)))))))
+
+(defun resting-boxes-world ()
+  "The peer's scene: a physics world with a ground plane and 100 boxes of 0.2 m
+resting on it in a 10 x 10 grid, kept awake; the world and the boxes' handles."
+  (let* ((world (cram-xform.ffi:make-physics-world))
+         (ground (cram-xform.ffi:make-rigid-body world (cram-xform.ffi:make-plane-shape '(0 0 1) 0)))
+         (box (cram-xform.ffi:make-box-shape 0.2d0 0.2d0 0.2d0))
+         (boxes (cram-xform.ffi:body-handle-array
+                 (loop for i below 100
+                       collect (cram-xform.ffi:make-rigid-body
+                                world box :kind :dynamic :mass 1
+                                          :pose (list (* 0.3d0 (mod i 10)) (* 0.3d0 (floor i 10)) 0.1d0
+                                                      0 0 0 1))))))
+    (declare (ignore ground))
+    (loop for body across boxes
+          do (setf (cram-xform.ffi:body-activation body) :always-active))
+    (cram-xform.ffi:step-physics-world world 0.01d0 100)
+    (values world boxes)))
+
+(defun ratio-figure (label ours peer)
+  "Print the peer's rate PEER over OURS under LABEL, against the goal of 1.3."
+  (when peer
+    (figure label (/ peer ours) "" "at most 1.3")))
+
+(defun measure-physics (world boxes)
+  "Our physics figures on WORLD with its 100 BOXES, as an alist (label . rate)."
+  (let* ((singles (map 'vector (lambda (body) (cram-xform.ffi:body-handle-array (list body))) boxes))
+         (flag (make-array 1 :element-type '(signed-byte 32)))
+         (flags (make-array 100 :element-type '(signed-byte 32)))
+         (rays (cram-xform.ffi:make-double-array 600))
+         (bodies (make-array 100 :element-type '(unsigned-byte 64)))
+         (hits (cram-xform.ffi:make-double-array 700)))
+    (loop for body across boxes
+          for start from 0 by 6
+          for pose = (cram-xform.ffi:body-pose body)
+          do (replace rays (list (aref pose 0) (aref pose 1) 1d0 (aref pose 0) (aref pose 1) -1d0)
+                      :start1 start))
+    (let ((froms (loop for start from 0 below 600 by 6 collect (subseq rays start (+ start 3))))
+          (tos (loop for start from 0 below 600 by 6 collect (subseq rays (+ start 3) (+ start 6)))))
+      (prog1
+          (list (cons "our steps"
+                      (processor-rate (lambda () (cram-xform.ffi:step-physics-world world 0.01d0 1))))
+                (cons "our single contact tests"
+                      (processor-rate (lambda ()
+                                        (loop for single across singles
+                                              do (cram-xform.ffi:bodies-contact-test single 0 flag)))
+                                      :operations-per-call 100))
+                (cons "our batched contact tests"
+                      (processor-rate (lambda () (cram-xform.ffi:bodies-contact-test boxes 0 flags))
+                                      :operations-per-call 100))
+                (cons "our single ray tests"
+                      (processor-rate (lambda ()
+                                        (loop for from in froms
+                                              for to in tos
+                                              do (cram-xform.ffi:ray-test world from to)))
+                                      :operations-per-call 100))
+                (cons "our batched ray tests"
+                      (processor-rate (lambda () (cram-xform.ffi:ray-test-batch world rays bodies hits))
+                                      :operations-per-call 100)))
+        (assert (every #'plusp flags) () "The resting boxes do not touch the ground.")
+        (assert (notany #'zerop bodies) () "A ray down onto a box missed it.")))))
+
+(define-benchmark physics-against-bullet (:layer :world)
+  (multiple-value-bind (world boxes) (resting-boxes-world)
+    (unwind-protect
+         (let ((figures (best-figures (lambda () (measure-physics world boxes)))))
+           (flet ((rate (label) (cdr (assoc label figures :test #'string=))))
+             (let ((peer-steps (rate "steps per second"))
+                   (peer-contacts (rate "contact tests per second"))
+                   (peer-rays (rate "ray tests per second")))
+               (figure "physics steps per second, 100 boxes resting on a plane" (rate "our steps") "1/s")
+               (when peer-steps (figure "  the same in C++ against Bullet" peer-steps "1/s"))
+               (ratio-figure "  ratio (C++ rate / ours)" (rate "our steps") peer-steps)
+               (figure "contact tests of one box per second, one call each"
+                       (rate "our single contact tests") "1/s")
+               (figure "contact tests of one box per second, batched 100 per call"
+                       (rate "our batched contact tests") "1/s")
+               (when peer-contacts (figure "  the same in C++ against Bullet" peer-contacts "1/s"))
+               (ratio-figure "  ratio, one call each" (rate "our single contact tests") peer-contacts)
+               (ratio-figure "  ratio, batched" (rate "our batched contact tests") peer-contacts)
+               (figure "ray tests per second, one call each" (rate "our single ray tests") "1/s")
+               (figure "ray tests per second, batched 100 per call" (rate "our batched ray tests") "1/s")
+               (when peer-rays (figure "  the same in C++ against Bullet" peer-rays "1/s"))
+               (ratio-figure "  ratio, one call each" (rate "our single ray tests") peer-rays)
+               (ratio-figure "  ratio, batched" (rate "our batched ray tests") peer-rays))))
+      (cram-xform.ffi:destroy-physics-world world))))
