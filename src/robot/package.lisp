@@ -39,4 +39,5 @@
    #:set-gripper-opening #:open-gripper #:close-gripper #:gripper-object #:hold-object
    #:release-object
    ;; reachability.lisp
-   #:*collision-free-attempts* #:with-joint-states #:configuration-collisions #:reachable-p))
+   #:*collision-free-attempts* #:with-joint-states #:configuration-collisions #:reachable-p
+   #:gripper-allowed-collisions #:grasp-configurations))

@@ -63,3 +63,32 @@ torso joints) and NIL; or NIL, the reason (:out-of-reach, :joint-limits,
         (unless collisions
           (return-from reachable-p (values solution nil)))))
     (values nil :collision collisions)))
+
+(defun gripper-allowed-collisions (arm object)
+  "Allowed collisions letting ARM's gripper links touch OBJECT (an object or a name)."
+  (let ((name (if (symbolp object) object (btr:name object))))
+    (mapcar (lambda (link) (list link name)) (gripper-links arm))))
+
+(defun grasp-configurations (robot arm type grasp object-pose &key object torso)
+  "The joint states taking ARM's tool frame through the pre-grasp, grasp and
+lift poses of GRASP for an object of TYPE at OBJECT-POSE (see `grasp-poses'),
+each free of collisions; at the grasp and lift poses the gripper may touch
+OBJECT (its btr object or name, when it is in the world).  TORSO is as `ik'
+takes it for the pre-grasp pose; the others keep the torso height found there.
+Returns the three joint state alists and NIL; or NIL, the reason, the pose that
+failed (:pre-grasp, :grasp or :lift) and the collisions for :collision."
+  (let ((allowed (and object (gripper-allowed-collisions arm object)))
+        (seed nil)
+        (configurations '()))
+    (loop for pose in (grasp-poses type grasp object-pose)
+          for stage in '(:pre-grasp :grasp :lift)
+          do (multiple-value-bind (solution reason collisions)
+                 (reachable-p robot arm pose
+                              :seed seed :torso torso
+                              :allowed-collisions (unless (eq stage :pre-grasp) allowed))
+               (unless solution
+                 (return-from grasp-configurations (values nil reason stage collisions)))
+               (push solution configurations)
+               (setf seed (remove *torso-joint* solution :key #'car :test #'string=)
+                     torso (cdr (assoc *torso-joint* solution :test #'string=)))))
+    (values (nreverse configurations) nil)))

@@ -62,3 +62,28 @@ door (along y -1.36) that its parked right elbow clears it.")
               (nth-value 1 (cram-xform.robot:reachable-p
                             robot :left (cl-tf:make-pose (cl-tf:make-3d-vector 2.5d0 0.5d0 0.9d0)
                                                          (cl-tf:make-identity-rotation)))))))))
+
+(test a-cup-on-the-counter-can-be-grasped-from-the-front
+  (let ((*random-state* (sb-ext:seed-random-state 6))
+        (sink (cram-xform.robot:surface-top-height cram-xform.robot:*sink-counter-top*)))
+    (with-kitchen-world (world)
+      (let* ((robot (cram-xform.robot:spawn-pr2 :pose (base-pose 0.75d0 0.6d0)))
+             (cup-pose (cram-xform.robot:standing-pose :cup sink 1.4d0 0.45d0))
+             (cup (cram-xform.robot:spawn-object 'cup :cup cup-pose)))
+        (multiple-value-bind (configurations reason)
+            (cram-xform.robot:grasp-configurations robot :right :cup :front cup-pose :object cup)
+          (is (null reason))
+          (is (= 3 (length configurations)))
+          (loop for configuration in configurations
+                for goal in (cram-xform.robot:grasp-poses :cup :front cup-pose)
+                do (is (< (cl-tf:pose-distance goal (cram-xform.robot:tool-frame-pose
+                                                     robot :right :joint-positions configuration))
+                          1d-3))))
+        ;; Without leave to touch the cup, the closing gripper collides with it.
+        (is (eq :collision (nth-value 1 (cram-xform.robot:grasp-configurations
+                                         robot :right :cup :front cup-pose))))
+        ;; Far down the counter the cup is out of reach.
+        (is (eq :out-of-reach
+                (nth-value 1 (cram-xform.robot:grasp-configurations
+                              robot :right :cup :front
+                              (cram-xform.robot:standing-pose :cup sink 1.4d0 -2.5d0)))))))))
