@@ -80,11 +80,17 @@ leaves under the overhanging rim.")
   (check-object-type type)
   (loop for grasp in *grasps* when (eq type (grasp-object-type grasp)) collect (grasp-name grasp)))
 
+(defparameter *grasp-aliases* '((:side . :front))
+  "Other names of grasps: the thesis' side grasp is the front one, taken from
+the object's side that faces the robot.")
+
 (defun find-grasp (type name)
-  "The `grasp' NAME of TYPE; an error names both when there is none."
+  "The `grasp' NAME (or an alias of `*grasp-aliases*') of TYPE; an error names
+both when there is none."
   (check-object-type type)
-  (or (find-if (lambda (grasp) (and (eq type (grasp-object-type grasp)) (eq name (grasp-name grasp))))
-               *grasps*)
+  (or (let ((name (or (cdr (assoc name *grasp-aliases*)) name)))
+        (find-if (lambda (grasp) (and (eq type (grasp-object-type grasp)) (eq name (grasp-name grasp))))
+                 *grasps*))
       (error "Objects of type ~(~s~) have no grasp ~s; they have ~:[none~;~:*~{~s~^, ~}~]."
              type name (object-type-grasps type))))
 

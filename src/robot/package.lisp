@@ -24,7 +24,7 @@
    #:*object-types* #:object-type-urdf-pathname #:object-type-description #:object-type-mass
    #:object-type-bounds #:object-type-dimensions #:object-type-bottom-height #:standing-pose
    ;; grasps.lisp
-   #:*pre-grasp-distance* #:*lift-distance*
+   #:*pre-grasp-distance* #:*lift-distance* #:*grasp-aliases*
    #:grasp #:grasp-p #:grasp-object-type #:grasp-name #:grasp-position #:grasp-approach
    #:grasp-closing #:grasp-holding-opening
    #:object-type-grasps #:find-grasp #:grasp-orientation #:grasp-pose #:pre-grasp-pose

@@ -84,6 +84,9 @@
               0.028d0)
            (first (first boxes))))))
 
+(test the-side-grasp-is-the-front-one
+  (is (eq (cram-xform.robot:find-grasp :milk :front) (cram-xform.robot:find-grasp :milk :side))))
+
 (test unknown-grasps-are-named
   (signals error (cram-xform.robot:find-grasp :spoon :front))
   (signals error (cram-xform.robot:tray-slot-pose 3 :cup)))
