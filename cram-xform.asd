@@ -135,10 +135,27 @@ built-ins."
   :description "Object, location, action and motion designators (nickname desig)."
   :around-compile cram-xform-strict-compilation
   :depends-on ("alexandria" "cram-xform/utilities" "cram-xform/transforms"
-               "cram-xform/prolog" "cram-xform/language" "cram-xform/world")
+               "cram-xform/ffi" "cram-xform/prolog" "cram-xform/language"
+               "cram-xform/world")
   :pathname "src/designators/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "designator")
+               (:file "designator-macros")
+               (:file "object-designator")
+               (:file "location-designator")
+               (:file "world-geometry")
+               (:file "pose-locations")
+               (:file "costmap")
+               (:file "costmap-locations")
+               (:file "surface-locations")
+               (:file "base-collision")
+               (:file "action-designator")
+               (:file "motion-designator")
+               (:file "facts")
+               (:file "pose-trace")
+               (:file "designator-trace")
+               (:file "parameter-labels")))
 
 (defsystem "cram-xform/reasoning"
   :description "Prolog predicates over the task tree and the world, with
@@ -361,7 +378,12 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/designators")
   :pathname "tests/designators/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "fixtures")
+               (:file "designator")
+               (:file "designator-macros")
+               (:file "object-designator")
+               (:file "location-designator")))
 
 (defsystem "cram-xform/tests/reasoning"
   :description "Tests of the reasoning layer."

@@ -1,7 +1,9 @@
 ;;;; The designators layer's test package and suite.
 
 (defpackage #:cram-xform.designators.tests
-  (:use #:cl #:fiveam))
+  (:use #:cl #:fiveam)
+  (:local-nicknames (#:ffi #:cram-xform.ffi))
+  (:import-from #:cram-xform.tests #:project-file #:with-temporary-directory))
 
 (in-package #:cram-xform.designators.tests)
 
