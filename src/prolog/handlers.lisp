@@ -89,6 +89,41 @@ with UNIFY-TERMS."
               (return (if (null (cdr cell)) :last t))
               (undo-trail machine mark)))))))
 
+(defun vector-solutions (vector function &key (start 0) (end (length vector)))
+  "Inside a primitive: a generator with one solution per element of VECTOR
+between START and END for which FUNCTION, called on the element, returns
+true after making that solution's bindings with UNIFY-TERMS."
+  (let ((machine *machine*)
+        (index start))
+    (declare (fixnum index end))
+    (lambda ()
+      (loop
+        (when (>= index end)
+          (return nil))
+        (let ((element (aref vector index))
+              (mark (machine-trail-top machine)))
+          (incf index)
+          (if (funcall function element)
+              (return (if (>= index end) :last t))
+              (undo-trail machine mark)))))))
+
+(defun candidate-solutions (next-candidate function)
+  "Inside a primitive: a generator with one solution per candidate for which
+FUNCTION, called on the candidate, returns true after making that
+solution's bindings with UNIFY-TERMS.  NEXT-CANDIDATE, a function of no
+arguments, returns the next candidate and true, or NIL and NIL when there
+are no more; it is called only as solutions are asked for."
+  (let ((machine *machine*))
+    (lambda ()
+      (loop
+        (multiple-value-bind (candidate present) (funcall next-candidate)
+          (unless present
+            (return nil))
+          (let ((mark (machine-trail-top machine)))
+            (if (funcall function candidate)
+                (return t)
+                (undo-trail machine mark))))))))
+
 (defun split-documentation (body)
   "BODY's documentation string (or NIL) and the rest of BODY."
   (if (and (stringp (first body)) (rest body))

@@ -32,6 +32,20 @@
   "ELEMENT is an element of the list LIST."
   (prolog:list-solutions list (lambda (candidate) (prolog:unify-terms element candidate))))
 
+(prolog:def-prolog-primitive test-primitive-in-vector (element vector)
+  "ELEMENT is an element of VECTOR, from its second element on."
+  (prolog:vector-solutions vector (lambda (candidate) (prolog:unify-terms element candidate))
+                           :start 1))
+
+(prolog:def-prolog-primitive test-primitive-below (number limit)
+  "NUMBER counts up from 0 to below LIMIT, each counted only when asked for."
+  (let ((next 0))
+    (prolog:candidate-solutions (lambda ()
+                                  (if (< next limit)
+                                      (values (prog1 next (incf next)) t)
+                                      (values nil nil)))
+                                (lambda (candidate) (prolog:unify-terms number candidate)))))
+
 (prolog:def-prolog-primitive test-primitive-double (number double)
   (and (numberp number) (prolog:unify-terms double (* 2 number))))
 
@@ -57,6 +71,9 @@
   (is (equal '(a b c) (values-of '?x '(test-primitive-element ?x (a b c)))))
   (is (equal '(b) (values-of '?x '(and (test-primitive-element ?x (a b c)) (== ?x b)))))
   (is (equal '(6) (values-of '?d '(test-primitive-double 3 ?d))))
+  (is (equal '(b c) (values-of '?x `(test-primitive-in-vector ?x ,(vector 'a 'b 'c)))))
+  (is (equal '(0 1 2) (values-of '?n '(test-primitive-below ?n 3))))
+  (is (equal '(2) (values-of '?n '(and (test-primitive-below ?n 1000000) (== ?n 2) (cut)))))
   (is-false (provable-p '(test-primitive-double ?n ?d)))
   (is (equal '(1 2) (values-of '?x `(test-primitive-element ?x ,(cut:lazy-list ((i 1)) (when (<= i 2) (cut:cont i (1+ i)))))))))
 
