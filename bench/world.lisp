@@ -144,3 +144,50 @@ resting on it in a 10 x 10 grid, kept awake; the world and the boxes' handles."
                (ratio-figure "  ratio, one call each" (rate "our single ray tests") peer-rays)
                (ratio-figure "  ratio, batched" (rate "our batched ray tests") peer-rays))))
       (cram-xform.ffi:destroy-physics-world world))))
+
+;;; Rendering: one visibility computation (the renders behind it) of a cup on
+;;; the sink counter from about where the PR2's head camera is, in the kitchen
+;;; with the PR2 in it, at 320 x 240.
+
+(defun project-file (name)
+  "The absolute pathname of the project file NAME."
+  (asdf:system-relative-pathname "cram-xform/world" name))
+
+(defun kitchen-scene ()
+  "A new world with the kitchen, the PR2 in front of the sink counter and a cup on it."
+  (let ((world (btr:make-world)))
+    (btr:add-object world :static-plane :floor nil)
+    (btr:add-object world :urdf :kitchen nil :urdf (project-file "urdf/kitchen.urdf"))
+    (btr:add-object world :urdf :pr2 (cl-tf:make-pose (cl-tf:make-3d-vector 0.7d0 0.29d0 0)
+                                                      (cl-tf:make-identity-rotation))
+                    :urdf (project-file "urdf/pr2.urdf"))
+    (btr:add-object world :mesh :cup (cl-tf:make-pose (cl-tf:make-3d-vector 1.35d0 0.4d0 0.86d0)
+                                                      (cl-tf:make-identity-rotation))
+                    :mesh (project-file "meshes/cup.stl") :mass 0.1)
+    world))
+
+(define-benchmark visibility-render (:layer :world)
+  (let* ((world (kitchen-scene))
+         (camera (make-instance 'btr:camera
+                                :pose (cl-tf:make-pose (cl-tf:make-3d-vector 0.75d0 0.29d0 1.45d0)
+                                                       (cl-tf:axis-angle->quaternion
+                                                        (cl-tf:make-3d-vector 0 1 0) 0.6d0))
+                                :width 320 :height 240)))
+    (unwind-protect
+         (let ((visibility (btr:calculate-object-visibility world camera :cup)))
+           (assert (plusp (btr:object-visibility-percentage visibility)) ()
+                   "The benchmark's camera does not see its cup.")
+           (multiple-value-bind (bodies triangles)
+               (cram-xform.ffi:renderer-statistics (btr::world-renderer world 320 240))
+             (figure "visibility of a cup in the kitchen, 320 x 240: bodies drawn" bodies "")
+             (figure "  triangles drawn (all its renders)" triangles ""))
+           (figure "  visibility computations per second of wall time"
+                   (operations-per-second
+                    (lambda () (btr:calculate-object-visibility world camera :cup))
+                    :minimum-seconds 2d0)
+                   "1/s")
+           (figure "  visibility computations per processor second (all threads)"
+                   (processor-rate (lambda () (btr:calculate-object-visibility world camera :cup))
+                                   :minimum-seconds 2d0)
+                   "1/s"))
+      (btr:destroy-world world))))
