@@ -190,9 +190,9 @@ compound's frame."
 
 (defun load-triangle-mesh (path &key (scale '(1 1 1)))
   "The mesh of the file PATH (STL, DAE, OBJ ...) with each vertex multiplied
-by SCALE (three reals).  Signals a `mesh-file-error' naming PATH when the file
-is missing or cannot be read."
-  (let ((factors (to-double-array scale))
+by SCALE (a real, or three for x y z).  Signals a `mesh-file-error' naming
+PATH when the file is missing or cannot be read."
+  (let ((factors (to-double-array (if (realp scale) (list scale scale scale) scale)))
         (name (namestring path)))
     (with-double-pointers ((pointer factors))
       (cffi:with-foreign-object (out :uint64)

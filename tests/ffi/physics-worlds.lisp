@@ -124,6 +124,46 @@
       (is (= 4 (nth-value 1 (ffi:triangle-mesh-counts mesh))))
       (is (numbers-near-p '(0 0 0 1 1 1) (ffi:triangle-mesh-aabb mesh))))))
 
+(defparameter *tetrahedron-dae*
+  "<?xml version=\"1.0\" encoding=\"utf-8\"?>
+<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">
+  <asset><unit name=\"meter\" meter=\"1\"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id=\"tetra\" name=\"tetra\">
+      <mesh>
+        <source id=\"tetra-positions\">
+          <float_array id=\"tetra-positions-array\" count=\"12\">0 0 0 1 0 0 0 1 0 0 0 1</float_array>
+          <technique_common>
+            <accessor source=\"#tetra-positions-array\" count=\"4\" stride=\"3\">
+              <param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>
+              <param name=\"Z\" type=\"float\"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id=\"tetra-vertices\"><input semantic=\"POSITION\" source=\"#tetra-positions\"/></vertices>
+        <triangles count=\"4\">
+          <input semantic=\"VERTEX\" source=\"#tetra-vertices\" offset=\"0\"/>
+          <p>0 2 1 0 1 3 0 3 2 1 2 3</p>
+        </triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id=\"scene\">
+      <node id=\"tetra-node\"><translate>1 0 0</translate><instance_geometry url=\"#tetra\"/></node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url=\"#scene\"/></scene>
+</COLLADA>"
+  "A COLLADA file of a tetrahedron with its corner at 1 0 0, z up.")
+
+(test dae-meshes-load-in-their-own-frame-with-node-transforms
+  (cram-xform.tests:with-temporary-directory (directory)
+    (let* ((file (write-text-file (merge-pathnames "tetrahedron.dae" directory) *tetrahedron-dae*))
+           (mesh (ffi:load-triangle-mesh file :scale 2)))
+      (is (= 4 (nth-value 1 (ffi:triangle-mesh-counts mesh))))
+      (is (numbers-near-p '(2 0 0 4 2 2) (ffi:triangle-mesh-aabb mesh))))))
+
 (test a-missing-mesh-file-is-named
   (let* ((path "/nonexistent/cram-xform/cup.stl")
          (condition (handler-case (ffi:load-triangle-mesh path)
