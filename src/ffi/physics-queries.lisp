@@ -21,6 +21,8 @@ for a gap; NORMAL-ON-B points from B towards A; positions are in the world frame
       (documentation 'contact-point-distance 'function)
       "The signed distance: negative is penetration depth.")
 
+(setf (documentation 'contact-point-p 'function) "True for a `contact-point'.")
+
 (defstruct (ray-hit (:constructor make-ray-hit (body position normal fraction)))
   "The first body a ray hit, where, the surface normal there, and the fraction
 of the ray's length at which it hit."
@@ -33,6 +35,8 @@ of the ray's length at which it hit."
       (documentation 'ray-hit-position 'function) "Where the ray hit, in the world frame."
       (documentation 'ray-hit-normal 'function) "The surface normal where the ray hit."
       (documentation 'ray-hit-fraction 'function) "How far along the ray it hit, 0 to 1.")
+
+(setf (documentation 'ray-hit-p 'function) "True for a `ray-hit'.")
 
 (defun read-doubles (pointer count)
   "COUNT doubles at the foreign POINTER as a double array."

@@ -39,6 +39,10 @@ ARRAY, pinned while BODY runs."
                           (:constructor %make-physics-world (handle)))
   "A Bullet dynamics world held by bullet-wrapper; it owns its bodies.")
 
+(setf (documentation 'physics-world-p 'function) "True for a `physics-world'."
+      (documentation 'physics-world-handle 'function)
+      "The world's bullet-wrapper handle, 0 once destroyed.")
+
 (defun make-physics-world ()
   "A new physics world with gravity 0 0 -9.81, freed by `destroy-physics-world'
 or, failing that, when it becomes garbage."
@@ -100,6 +104,10 @@ simulates from its bodies' states alone."
 (setf (documentation 'collision-shape-kind 'function)
       "What the shape is: :box :sphere :cylinder :capsule :plane :convex-hull
 :compound :triangle-mesh or :mesh-hull.")
+
+(setf (documentation 'collision-shape-p 'function) "True for a `collision-shape'."
+      (documentation 'collision-shape-handle 'function)
+      "The shape's bullet-wrapper handle, 0 once destroyed.")
 
 (defun own-shape (handle kind)
   "A `collision-shape' owning HANDLE."
@@ -183,10 +191,16 @@ compound's frame."
 
 (setf (documentation 'triangle-mesh-path 'function) "The file the mesh was loaded from.")
 
+(setf (documentation 'triangle-mesh-p 'function) "True for a `triangle-mesh'."
+      (documentation 'triangle-mesh-handle 'function)
+      "The mesh's bullet-wrapper handle, 0 once destroyed.")
+
 (define-condition mesh-file-error (bullet-wrapper-error)
   ((path :initarg :path :reader mesh-file-error-path
          :documentation "The mesh file that is missing or unreadable."))
   (:documentation "A mesh file that does not exist or that assimp cannot read."))
+
+(setf (documentation 'mesh-file-error-path 'function) "The mesh file that is missing or unreadable.")
 
 (defun load-triangle-mesh (path &key (scale '(1 1 1)))
   "The mesh of the file PATH (STL, DAE, OBJ ...) with each vertex multiplied

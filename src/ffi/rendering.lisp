@@ -43,6 +43,10 @@
 (setf (documentation 'renderer-width 'function) "The width of the renderer's images in pixels."
       (documentation 'renderer-height 'function) "The height of the renderer's images in pixels.")
 
+(setf (documentation 'renderer-p 'function) "True for a `renderer'."
+      (documentation 'renderer-handle 'function)
+      "The renderer's bullet-wrapper handle, 0 once destroyed.")
+
 (defun make-renderer (width height)
   "A new off-screen renderer of images WIDTH x HEIGHT, freed by
 `destroy-renderer' or, failing that, when it becomes garbage."

@@ -57,3 +57,11 @@ one that does not exist."))
 (defun world-error (format-control &rest arguments)
   "Signal a `world-error' with the message of FORMAT-CONTROL and ARGUMENTS."
   (error 'world-error :message (apply #'format nil format-control arguments)))
+
+(setf (documentation 'world-error-message 'function) "What was wrong, as a string."
+      (documentation 'unknown-object-error-name 'function) "The object name looked for."
+      (documentation 'object-exists-error-name 'function) "The name already taken."
+      (documentation 'unknown-link-error-object 'function) "The name of the object looked in."
+      (documentation 'unknown-link-error-link 'function) "The link name looked for."
+      (documentation 'joint-error-object 'function) "The name of the object of the joint."
+      (documentation 'joint-error-joint 'function) "The joint's name.")

@@ -149,6 +149,22 @@ there is none)."
   "The total mass of OBJECT's bodies in kg."
   (reduce #'+ (body-specs object) :key #'body-spec-mass))
 
+(defun aabb (object)
+  "The axis-aligned bounding box of OBJECT's bodies in the world, as two values:
+its lower and its upper corner, cl-tf 3d-vectors."
+  (let* ((object (find-object object (world object)))
+         (boxes (ffi:bodies-aabbs (object-bodies object)))
+         (lower (list most-positive-double-float most-positive-double-float
+                      most-positive-double-float))
+         (upper (list most-negative-double-float most-negative-double-float
+                      most-negative-double-float)))
+    (loop for start from 0 below (length boxes) by 6
+          do (setf lower (loop for axis below 3
+                               collect (min (nth axis lower) (aref boxes (+ start axis))))
+                   upper (loop for axis below 3
+                               collect (max (nth axis upper) (aref boxes (+ start 3 axis))))))
+    (values (apply #'cl-tf:make-3d-vector lower) (apply #'cl-tf:make-3d-vector upper))))
+
 ;;; Adding and removing
 
 (defgeneric add-object (world type name pose &key &allow-other-keys)

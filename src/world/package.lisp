@@ -22,7 +22,7 @@
    #:clear-shapes
    ;; objects.lisp
    #:object #:item #:name #:world #:object-id #:object-bodies #:item-types #:item-type
-   #:pose #:object-pose #:object-mass #:add-object #:remove-object
+   #:pose #:object-pose #:object-mass #:aabb #:add-object #:remove-object
    ;; attachments.lisp
    #:attach-object #:detach-object #:detach-all-objects #:object-attached #:attached-objects
    #:object-attachment #:attachment-parent #:attachment-link #:attachment-offset

@@ -31,6 +31,13 @@
     (setf (btr:pose :box) (at 3 0 1))
     (is (near-p 3 (cl-tf:x (cl-tf:origin (btr:object-pose :box)))))))
 
+(test bounding-boxes-cover-all-bodies
+  (btr:with-new-world (world)
+    (multiple-value-bind (lower upper)
+        (btr:aabb (btr:add-object world :box :box (at 1 2 3) :size '(0.2d0 0.4d0 0.6d0)))
+      (is (cl-tf:v= (cl-tf:make-3d-vector 0.9d0 1.8d0 2.7d0) lower 1d-9))
+      (is (cl-tf:v= (cl-tf:make-3d-vector 1.1d0 2.2d0 3.3d0) upper 1d-9)))))
+
 (test meshes-are-items-of-their-file
   (btr:with-new-world (world)
     (cram-xform.tests:with-temporary-directory (directory)
