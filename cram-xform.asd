@@ -383,7 +383,19 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "designator")
                (:file "designator-macros")
                (:file "object-designator")
-               (:file "location-designator")))
+               (:file "location-designator")
+               (:file "world-geometry")
+               (:file "pose-locations")
+               (:file "costmap")
+               (:file "surface-locations")
+               (:file "costmap-locations")
+               (:file "base-collision")
+               (:file "action-designator")
+               (:file "motion-designator")
+               (:file "facts")
+               (:file "pose-trace")
+               (:file "designator-trace")
+               (:file "parameter-labels")))
 
 (defsystem "cram-xform/tests/reasoning"
   :description "Tests of the reasoning layer."

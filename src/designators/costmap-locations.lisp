@@ -5,8 +5,9 @@
 ;;; A base pose to reach or see a target is sampled from a costmap around the
 ;;; target: a Gaussian around it, times a ring at a distance suited to
 ;;; reaching (the arm's reach) or seeing (the camera's range), times the
-;;; kitchen's occupancy (no floor within the robot's footprint radius of an
-;;; obstacle).  Each pose stands on the floor and faces the target.  With
+;;; kitchen's occupancy: only the floor (the environments' `*floor-links*',
+;;; when they have some), and none of it within the robot's footprint radius
+;;; of an obstacle.  Each pose stands on the floor and faces the target.  With
 ;;; both reachable-for and visible-for, both rings apply.
 
 (defparameter *robot-footprint-radius* 0.35d0
@@ -62,6 +63,9 @@ cl-tf pose TARGET, over the current world's floor."
          (outer (reduce #'max rings :key #'cadar))
          (costmap (make-costmap x y (+ outer *costmap-resolution*)
                                 :resolution *costmap-resolution*)))
+    (let ((floor (floor-extents)))
+      (when floor
+        (costmap-multiply costmap (area-cost-function floor))))
     (costmap-multiply costmap (occupancy-cost-function (floor-obstacle-extents)
                                                        *robot-footprint-radius*))
     (loop for ((minimum maximum) . standard-deviation) in rings

@@ -127,18 +127,36 @@ MINIMUM-DISTANCE to MAXIMUM-DISTANCE, 0 elsewhere."
       (let ((distance-squared (+ (expt (- x center-x) 2) (expt (- y center-y) 2))))
         (if (<= minimum-squared distance-squared maximum-squared) 1d0 0d0)))))
 
-(defun occupancy-cost-function (extents radius)
-  "The cost function of the floor's occupancy: 0 within RADIUS of the floor
-area under any of the axis-aligned boxes EXTENTS (lists min-x min-y min-z
-max-x max-y max-z), 1 elsewhere."
-  (let ((rectangles (make-array (* 4 (length extents)) :element-type 'double-float))
-        (radius-squared (expt (float radius 1d0) 2)))
+(defun extent-rectangles (extents)
+  "The floor rectangles of the axis-aligned boxes EXTENTS (lists min-x min-y
+min-z max-x max-y max-z), as a double array min-x min-y max-x max-y each."
+  (let ((rectangles (make-array (* 4 (length extents)) :element-type 'double-float)))
     (loop for (min-x min-y nil max-x max-y) in extents
           for start from 0 by 4
           do (setf (aref rectangles start) (float min-x 1d0)
                    (aref rectangles (+ start 1)) (float min-y 1d0)
                    (aref rectangles (+ start 2)) (float max-x 1d0)
                    (aref rectangles (+ start 3)) (float max-y 1d0)))
+    rectangles))
+
+(defun area-cost-function (extents)
+  "The cost function of the floor area under the axis-aligned boxes EXTENTS:
+1 there, 0 elsewhere."
+  (let ((rectangles (extent-rectangles extents)))
+    (lambda (x y)
+      (declare (type double-float x y))
+      (if (loop for start of-type fixnum from 0 below (length rectangles) by 4
+                thereis (and (<= (aref rectangles start) x (aref rectangles (+ start 2)))
+                             (<= (aref rectangles (+ start 1)) y (aref rectangles (+ start 3)))))
+          1d0
+          0d0))))
+
+(defun occupancy-cost-function (extents radius)
+  "The cost function of the floor's occupancy: 0 within RADIUS of the floor
+area under any of the axis-aligned boxes EXTENTS (lists min-x min-y min-z
+max-x max-y max-z), 1 elsewhere."
+  (let ((rectangles (extent-rectangles extents))
+        (radius-squared (expt (float radius 1d0) 2)))
     (lambda (x y)
       (declare (type double-float x y))
       (if (loop for start of-type fixnum from 0 below (length rectangles) by 4

@@ -161,6 +161,14 @@ stand on: every object's, leaving out the robot and what it carries, the
                                           append (mapcar #'box-extent (link-boxes object link)))
                                   (object-extents object))))))
 
+(defun floor-extents (&optional (world (current-world)))
+  "The axis-aligned boxes of the `*floor-links*' of WORLD's environments: the
+floor the robot can stand on."
+  (loop for object in (environment-objects world)
+        append (loop for link across (ffi:urdf-description-links (btr:urdf object))
+                     when (member (ffi:urdf-link-name link) *floor-links* :test #'string=)
+                       append (mapcar #'box-extent (link-boxes object link)))))
+
 ;;; Surfaces to put things on.
 
 (defparameter *surface-types*

@@ -32,12 +32,14 @@ what touches the kitchen first.")
 
 (defun call-with-kitchen-world (function robot)
   "Call FUNCTION in a new current world holding the kitchen (:kitchen) and,
-with ROBOT, the PR2 (:pr2) at the origin with its arms parked."
+with ROBOT, the PR2 (:pr2) at the origin with its arms parked, with the
+random state seeded the same each time, so that each test samples the same."
   (btr:with-new-world (world)
     (btr:add-object world :urdf :kitchen nil :urdf (kitchen-description))
     (when robot
       (btr:add-object world :urdf :pr2 nil :urdf (pr2-description) :joint-states *parked-arms*))
-    (funcall function world)))
+    (let ((*random-state* (sb-ext:seed-random-state 1)))
+      (funcall function world))))
 
 (defmacro with-kitchen-world ((world &key robot) &body body)
   "Run BODY with WORLD bound to a new current world holding the kitchen and,
