@@ -191,3 +191,30 @@ resting on it in a 10 x 10 grid, kept awake; the world and the boxes' handles."
                                    :minimum-seconds 2d0)
                    "1/s"))
       (btr:destroy-world world))))
+
+;;; What projection does most: moving the robot's joints, checking its
+;;; collisions, and putting the world back at the start of a run.
+
+(define-benchmark world-operations (:layer :world)
+  (let* ((world (kitchen-scene))
+         (pr2 (btr:object world :pr2))
+         (state (btr:world-state world))
+         (torso 0))
+    (unwind-protect
+         (progn
+           (figure "PR2 joint updates per second (FK, every link body moved)"
+                   (processor-rate (lambda ()
+                                     (setf torso (- 0.1d0 torso))
+                                     (btr:set-robot-state-from-joints
+                                      (list (cons "torso_lift_joint" torso)) pr2)))
+                   "1/s")
+           (figure "PR2-versus-kitchen collision checks per second"
+                   (processor-rate (lambda () (btr:robot-collisions pr2 :world world)))
+                   "1/s")
+           (figure "world states taken per second (kitchen, PR2, cup)"
+                   (processor-rate (lambda () (btr:world-state world)))
+                   "1/s")
+           (figure "world states restored per second"
+                   (processor-rate (lambda () (btr:restore-world-state state)))
+                   "1/s"))
+      (btr:destroy-world world))))

@@ -260,10 +260,12 @@ CXB_API cxb_status cxb_body_pairs_contact_test(int32_t count, const cxb_handle *
                                                int32_t *out_in_contact);
 /* The distinct bodies each of COUNT BODIES touches (nearer than MARGIN), as
  * pairs (body i, other): OUT_PAIRS receives at most CAPACITY pairs (2 handles
- * each), *OUT_COUNT how many there are. */
+ * each), *OUT_COUNT how many there are.  With SKIP_SAME_OBJECT nonzero, the
+ * bodies that share body i's object id (when it is not 0; see rendering) are
+ * not tested, so an object's own parts do not count. */
 CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, double margin,
-                                       int32_t capacity, cxb_handle *out_pairs,
-                                       int32_t *out_count);
+                                       int32_t skip_same_object, int32_t capacity,
+                                       cxb_handle *out_pairs, int32_t *out_count);
 /* The first body the ray FROM -> TO (3 doubles each) hits. */
 CXB_API cxb_status cxb_world_ray_test(cxb_handle world, const double *from, const double *to,
                                       cxb_ray_hit *out_hit);

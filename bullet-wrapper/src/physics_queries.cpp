@@ -75,16 +75,26 @@ struct ContactFlag : btCollisionWorld::ContactResultCallback {
   }
 };
 
-// The distinct other bodies SELF touches.
+// The distinct other bodies SELF touches, leaving out those of SKIPPED_OBJECT
+// when it is not 0.
 struct TouchCollector : btCollisionWorld::ContactResultCallback {
   const btCollisionObject *self;
   double max_distance;
+  int32_t skipped_object;
   std::vector<const btCollisionObject *> others;
 
-  TouchCollector(const btCollisionObject *self_object, double distance)
-      : self(self_object), max_distance(distance) {
+  TouchCollector(const btCollisionObject *self_object, double distance, int32_t skipped)
+      : self(self_object), max_distance(distance), skipped_object(skipped) {
     see_every_body(this);
     m_closestDistanceThreshold = std::max(0.0, distance);
+  }
+
+  bool needsCollision(btBroadphaseProxy *proxy) const override {
+    if (skipped_object != 0 &&
+        body_of(static_cast<btCollisionObject *>(proxy->m_clientObject))->object_id ==
+            skipped_object)
+      return false;
+    return btCollisionWorld::ContactResultCallback::needsCollision(proxy);
   }
 
   btScalar addSingleResult(btManifoldPoint &point, const btCollisionObjectWrapper *wrapper0, int,
@@ -306,7 +316,8 @@ CXB_API cxb_status cxb_body_pairs_contact_test(int32_t count, const cxb_handle *
 }
 
 CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, double margin,
-                                       int32_t capacity, cxb_handle *out_pairs, int32_t *out_count) {
+                                       int32_t skip_same_object, int32_t capacity,
+                                       cxb_handle *out_pairs, int32_t *out_count) {
   return guarded("cxb_bodies_touching", [&]() -> cxb_status {
     MaskedFloatTraps masked;
     const char *where = "cxb_bodies_touching";
@@ -318,7 +329,8 @@ CXB_API cxb_status cxb_bodies_touching(int32_t count, const cxb_handle *bodies, 
     for (int32_t i = 0; i < count; ++i) {
       Body *body = find_body(where, bodies[i]);
       if (!body) return CXB_INVALID_HANDLE;
-      TouchCollector collector(body->rigid_body.get(), margin);
+      TouchCollector collector(body->rigid_body.get(), margin,
+                               skip_same_object ? body->object_id : 0);
       QueryScope scope(body->world->dispatcher);
       contact_test(body, collector);
       for (const btCollisionObject *other : collector.others) {

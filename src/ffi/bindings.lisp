@@ -125,8 +125,8 @@
   (count :int32) (bodies-a :pointer) (bodies-b :pointer) (margin :double)
   (out-in-contact :pointer))
 (cffi:defcfun ("cxb_bodies_touching" %bodies-touching) :int32
-  (count :int32) (bodies :pointer) (margin :double) (capacity :int32) (out-pairs :pointer)
-  (out-count (:pointer :int32)))
+  (count :int32) (bodies :pointer) (margin :double) (skip-same-object :int32) (capacity :int32)
+  (out-pairs :pointer) (out-count (:pointer :int32)))
 (cffi:defcfun ("cxb_world_ray_test" %world-ray-test) :int32
   (world :uint64) (from :pointer) (to :pointer) (out-hit (:pointer (:struct ray-hit-info))))
 (cffi:defcfun ("cxb_world_ray_test_batch" %world-ray-test-batch) :int32

@@ -130,15 +130,16 @@ when the two are nearer than MARGIN, else 0.  Returns FLAGS."
                                                   (float margin 1d0) results)))))
     flags))
 
-(defun bodies-touching (bodies margin)
+(defun bodies-touching (bodies margin &key skip-same-object)
   "The distinct bodies each of BODIES (a `body-handle-array') is nearer to than
-MARGIN, as a list of (body . other) conses."
+MARGIN, as a list of (body . other) conses.  With SKIP-SAME-OBJECT, a body's
+fellows of the same (nonzero) object id are left out."
   (let ((capacity (* 4 (max 1 (length bodies)))))
     (cffi:with-pointer-to-vector-data (handles bodies)
       (loop
         (cffi:with-foreign-objects ((pairs :uint64 (* 2 capacity)) (count :int32))
-          (check-status (%bodies-touching (length bodies) handles (float margin 1d0) capacity
-                                          pairs count))
+          (check-status (%bodies-touching (length bodies) handles (float margin 1d0)
+                                          (if skip-same-object 1 0) capacity pairs count))
           (let ((total (cffi:mem-ref count :int32)))
             (when (<= total capacity)
               (return (loop for i below total

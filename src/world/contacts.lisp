@@ -6,8 +6,8 @@
   "How near (m) two bodies must come to count as touching.")
 
 (defun touching-pairs (objects margin)
-  "The (body . other) pairs of the bodies of OBJECTS touching other bodies."
-  (ffi:bodies-touching (all-body-handles objects) margin))
+  "The (body . other) pairs of the bodies of OBJECTS touching bodies of other objects."
+  (ffi:bodies-touching (all-body-handles objects) margin :skip-same-object t))
 
 (defun contact-p (world object-1 object-2 &key (margin *contact-margin*))
   "True when OBJECT-1 and OBJECT-2 (objects or names) of WORLD touch or

@@ -18,7 +18,8 @@
    (link-poses :initarg :link-poses :accessor link-poses
                :documentation "Every link's pose relative to the root link (7 doubles each)."))
   (:documentation "An object made from a URDF: a robot, or an environment such as
-a kitchen with doors and drawers.  Its pose is its root link's."))
+a kitchen with doors and drawers, with a body for each collision geometry of
+each link.  Its pose is its root link's."))
 
 (defun kinematic-model (robot)
   "The `ffi:kinematic-model' of ROBOT's URDF."
@@ -43,35 +44,16 @@ a kitchen with doors and drawers.  Its pose is its root link's."))
        (mesh-shape (ffi:urdf-geometry-mesh-file geometry)
                    :scale (ffi:urdf-geometry-mesh-scale geometry))))))
 
-(defun link-body-spec (link)
-  "The body spec of the `ffi:urdf-link' LINK, or NIL when it has no collision
-geometry: its one geometry at its origin, or a compound of them all."
-  (let ((collisions (ffi:urdf-link-collisions link))
-        (color (some #'ffi:urdf-geometry-color (ffi:urdf-link-visuals link))))
-    (cond ((null collisions) nil)
-          ((null (rest collisions))
-           (make-body-spec (ffi:urdf-link-name link) (geometry-shape (first collisions))
-                           :static 0d0
-                           (ffi:to-double-array (ffi:urdf-geometry-origin (first collisions)))
-                           color))
-          (t
-           (make-body-spec (ffi:urdf-link-name link)
-                           (cached-shape
-                            (list* :compound
-                                   (mapcar (lambda (geometry)
-                                             (list (ffi:urdf-geometry-type geometry)
-                                                   (ffi:urdf-geometry-size geometry)
-                                                   (ffi:urdf-geometry-mesh-file geometry)
-                                                   (ffi:urdf-geometry-mesh-scale geometry)
-                                                   (ffi:urdf-geometry-origin geometry)))
-                                           collisions))
-                            (lambda ()
-                              (ffi:make-compound-shape
-                               (mapcar (lambda (geometry)
-                                         (list (geometry-shape geometry)
-                                               (ffi:urdf-geometry-origin geometry)))
-                                       collisions))))
-                           :static 0d0 (pose->array (cl-tf:make-identity-pose)) color)))))
+(defun link-body-specs (link)
+  "The body specs of the `ffi:urdf-link' LINK: one per collision geometry, at
+its origin in the link's frame.  Separate bodies rather than a compound keep
+contact queries cheap: Bullet makes an algorithm per child for every compound
+it tests."
+  (let ((color (some #'ffi:urdf-geometry-color (ffi:urdf-link-visuals link))))
+    (mapcar (lambda (geometry)
+              (make-body-spec (ffi:urdf-link-name link) (geometry-shape geometry) :static 0d0
+                              (ffi:to-double-array (ffi:urdf-geometry-origin geometry)) color))
+            (ffi:urdf-link-collisions link))))
 
 ;;; Making URDF objects
 
@@ -92,9 +74,8 @@ geometry: its one geometry at its origin, or a compound of them all."
          (specs '())
          (body-links '()))
     (loop for link across (ffi:urdf-description-links description)
-          for spec = (link-body-spec link)
           do (setf (gethash (ffi:urdf-link-name link) links) (ffi:urdf-link-index link))
-             (when spec
+             (dolist (spec (link-body-specs link))
                (push spec specs)
                (push (ffi:urdf-link-index link) body-links)))
     (loop for joint across (ffi:urdf-description-joints description)

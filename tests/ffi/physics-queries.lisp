@@ -72,7 +72,13 @@ in the air, and LEFT and RIGHT boxes (10 cm cubes) 5 cm apart in the air."
                 (ffi:bodies-contact-test (ffi:body-handle-array (list resting flying left right))
                                          0.1d0)))
     (is (equal (list (cons resting ground))
-               (ffi:bodies-touching (ffi:body-handle-array (list resting flying)) 0)))))
+               (ffi:bodies-touching (ffi:body-handle-array (list resting flying)) 0)))
+    (ffi:set-body-object-id resting 3)
+    (ffi:set-body-object-id ground 3)
+    (is (equal (list (cons resting ground))
+               (ffi:bodies-touching (ffi:body-handle-array (list resting)) 0)))
+    (is (null (ffi:bodies-touching (ffi:body-handle-array (list resting)) 0
+                                   :skip-same-object t)))))
 
 (test a-ray-hits-the-first-body-in-its-way
   (with-query-scene (world ground resting flying left right)

@@ -85,7 +85,7 @@ geometries and a finger mimicking the shoulder backwards.")
 (test the-bodies-of-the-links-move-with-them
   (btr:with-new-world (world)
     (let ((arm (add-test-arm world)))
-      (is (= 5 (length (btr:object-bodies arm))))
+      (is (= 6 (length (btr:object-bodies arm))))
       (setf (btr:joint-state arm "shoulder") (/ pi 2))
       ;; The arm's box now lies along y: a ray down through (1, 0.2) hits it.
       (let ((hit (cram-xform.ffi:ray-test (btr:physics-world world) '(1 0.2 2) '(1 0.2 0))))
