@@ -63,3 +63,26 @@
 (test gravity-can-be-given
   (btr:with-new-world (world :gravity '(0 0 -1))
     (is (near-p -1 (cl-tf:z (btr:world-gravity world))))))
+
+(defun resident-megabytes ()
+  "The process's resident memory in MB, from /proc/self/status."
+  (with-open-file (status "/proc/self/status")
+    (loop for line = (read-line status nil)
+          while line
+          when (and (> (length line) 6) (string= "VmRSS:" line :end2 6))
+            do (return (/ (parse-integer line :start 6 :junk-allowed t) 1024d0)))))
+
+(test worlds-of-a-hundred-objects-come-and-go-without-leaking
+  (flet ((cycle ()
+           (btr:with-new-world (world)
+             (dotimes (i 100)
+               (btr:add-object world :box i (at (* 0.3d0 (mod i 10)) (* 0.3d0 (floor i 10)) 0.1d0)
+                               :size '(0.2d0 0.2d0 0.2d0) :mass 1)))))
+    (cycle)
+    (sb-ext:gc :full t)
+    (let ((objects (cram-xform.ffi:live-object-count))
+          (before (resident-megabytes)))
+      (dotimes (i 1000) (cycle))
+      (sb-ext:gc :full t)
+      (is (= objects (cram-xform.ffi:live-object-count)))
+      (is (< (- (resident-megabytes) before) 50)))))
