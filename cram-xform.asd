@@ -318,6 +318,7 @@ Prolog and rewriting its own plans with transformation rules."
   :serial t
   :components ((:file "package")
                (:file "world")
+               (:file "conditions")
                (:file "poses")
                (:file "shapes")
                (:file "objects")
