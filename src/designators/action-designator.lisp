@@ -83,10 +83,11 @@ its next grounding, or NIL when it has no other."
   (next-grounded-designator designator))
 
 (defun perform-grounding (designator grounding)
-  "Record DESIGNATOR, referenced, as the parameter of the running task's node
-and apply GROUNDING's plan function to its arguments."
+  "Record DESIGNATOR, referenced, as the parameter of the running perform
+goal node (when there is one) and apply GROUNDING's plan function to its
+arguments."
   (let ((node (cpl:current-task-tree-node)))
-    (when node
+    (when (and node (exe:perform-node-p node))
       (setf (cpl:task-tree-node-parameters node) (list designator))))
   (apply (first grounding) (rest grounding)))
 

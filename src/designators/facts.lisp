@@ -65,3 +65,35 @@
   (prolog:<- (desig-reference ?designator ?reference)
     (effective-designator ?designator)
     (lisp-fun designator-data ?designator ?reference)))
+
+;;; The predicates' names are exported so that fact groups and queries can
+;;; name them with the desig: prefix too (Prolog matches them by name); as
+;;; they name no Lisp function, their documentation is their function
+;;; documentation.
+
+(setf (documentation 'desig-prop 'function)
+      "Prolog: (desig-prop ?designator (?key ?value)), a property of the designator."
+      (documentation 'desig-class 'function)
+      "Prolog: (desig-class ?designator ?type), the designator's type keyword (:action ...)."
+      (documentation 'obj-desig? 'function)
+      "Prolog: (obj-desig? ?designator), true for object designators."
+      (documentation 'loc-desig? 'function)
+      "Prolog: (loc-desig? ?designator), true for location designators."
+      (documentation 'action-desig? 'function)
+      "Prolog: (action-desig? ?designator), true for action designators."
+      (documentation 'motion-desig? 'function)
+      "Prolog: (motion-desig? ?designator), true for motion designators."
+      (documentation 'current-designator 'function)
+      "Prolog: (current-designator ?designator ?current), the youngest designator of its chain."
+      (documentation 'desig-timestamp 'function)
+      "Prolog: (desig-timestamp ?designator ?time), when the designator got its reference."
+      (documentation 'effective-designator 'function)
+      "Prolog: (effective-designator ?designator), true once it references something."
+      (documentation 'desig-reference 'function)
+      "Prolog: (desig-reference ?designator ?reference), what an effective designator references."
+      (documentation 'action-grounding 'function)
+      "Prolog, extendable: (action-grounding ?action-designator (?plan-function . ?arguments)),
+the plan that performs the action designator; see action-designator.lisp."
+      (documentation 'motion-grounding 'function)
+      "Prolog, extendable: (motion-grounding ?motion-designator (?function . ?arguments)),
+what carries out the motion designator; see motion-designator.lisp.")

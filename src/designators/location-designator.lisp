@@ -24,6 +24,24 @@
 ;;; Every generator and validator names the property keys it understands; a
 ;;; designator with a key none of them understands cannot be resolved and
 ;;; gets a `designator-error' naming those keys.
+;;;
+;;; The layers above add their own.  The robot layer, for instance, adds its
+;;; reachability (IK) and visibility (rendering) checks of base poses as
+;;; validators that run after the base collision validator (priority 50)
+;;; and leave other locations alone:
+;;;
+;;;   (defun reachability-validator (designator pose)
+;;;     (cond ((not (desig:desig-prop-value designator :reachable-for)) :unknown)
+;;;           ((an-arm-reaches-the-target-from-p designator pose) :accept)
+;;;           (t :reject)))
+;;;   (desig:register-location-validator 'reachability-validator
+;;;                                      'reachability-validator
+;;;                                      :priority 60 :properties '(:arm))
+;;;
+;;; (:properties names the keys only it reads, here an optional (arm left)),
+;;; and keeps `desig:*robot-name*' the name of its robot in the world.  A
+;;; validator is looked up by name each time it runs, so redefining the
+;;; function takes effect at once.
 
 (defstruct (location-resolution-function
             (:constructor make-location-resolution-function
@@ -117,6 +135,21 @@ registers its reachability (IK) and visibility validators this way."
   "The names of the location validators in use, in the order they run."
   (mapcar #'location-resolution-function-name
           (active-resolution-functions *location-validators* *disabled-location-validators*)))
+
+(defun describe-location-resolvers (&optional (stream *standard-output*))
+  "Print on STREAM the location generators and validators in use, in the
+order they run, with their priorities, properties and documentation."
+  (flet ((describe-entries (title registry disabled)
+           (format stream "~&~a:~%" title)
+           (dolist (entry (active-resolution-functions registry disabled))
+             (format stream "  ~3d ~(~s~)~@[ ~(~s~)~]~@[~%      ~a~]~%"
+                     (location-resolution-function-priority entry)
+                     (location-resolution-function-name entry)
+                     (location-resolution-function-properties entry)
+                     (location-resolution-function-documentation entry)))))
+    (describe-entries "Location generators" *location-generators* *disabled-location-generators*)
+    (describe-entries "Location validators" *location-validators* *disabled-location-validators*))
+  (values))
 
 ;;; The designator
 

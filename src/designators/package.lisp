@@ -27,7 +27,7 @@
    #:location-designator #:location-solutions
    #:register-location-generator #:register-location-validator
    #:unregister-location-generator #:unregister-location-validator
-   #:location-generators #:location-validators
+   #:location-generators #:location-validators #:describe-location-resolvers
    #:*disabled-location-generators* #:*disabled-location-validators*
    #:*location-generator-max-retries* #:resolve-location-designator
    ;; world-geometry.lisp

@@ -186,6 +186,11 @@ and the `world-box' BOX whose top face it is."
   (object nil)
   (box nil :type world-box))
 
+(setf (documentation 'surface-link 'function)
+      "The name of the environment link whose top the surface SURFACE is."
+      (documentation 'surface-object 'function)
+      "The environment object (the kitchen) whose link the surface SURFACE is.")
+
 (defun surface-top-z (surface)
   "The height of SURFACE's top face centre in the world."
   (let ((box (surface-box surface)))

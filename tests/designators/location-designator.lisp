@@ -141,3 +141,9 @@
                (setf ?search-location (handler-case (desig:next-solution ?search-location)
                                         (desig:designator-error () nil))))
       (is (equal '(2d0 1d0 0d0) seen)))))
+
+(test the-registered-resolvers-can-be-listed-with-what-they-understand
+  (let ((text (with-output-to-string (stream) (desig:describe-location-resolvers stream))))
+    (is (search "surface-location-generator (:on :name :for)" text))
+    (is (search "base-collision-validator" text))
+    (is (< (search "pose-location-generator" text) (search "base-pose-location-generator" text)))))
