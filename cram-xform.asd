@@ -162,10 +162,14 @@ built-ins."
 Lisp-side indexes."
   :around-compile cram-xform-strict-compilation
   :depends-on ("alexandria" "cram-xform/utilities" "cram-xform/transforms"
-               "cram-xform/prolog" "cram-xform/language")
+               "cram-xform/prolog" "cram-xform/language" "cram-xform/designators")
   :pathname "src/reasoning/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "task-designators")
+               (:file "task-tree-index")
+               (:file "tree-predicates")
+               (:file "action-predicates")))
 
 (defsystem "cram-xform/robot"
   :description "The PR2's knowledge and the projected robot's process modules."
@@ -404,7 +408,11 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/reasoning")
   :pathname "tests/reasoning/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "task-designators")
+               (:file "task-tree-index")
+               (:file "tree-predicates")
+               (:file "action-predicates")))
 
 (defsystem "cram-xform/tests/robot"
   :description "Tests of the robot layer."

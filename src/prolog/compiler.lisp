@@ -511,8 +511,8 @@ a goal called at run time (MODE :call)."
 called from a goal whose successor is NEXT: a cut inside it is local."
   (let* ((compiled (compile-goal-term term :call))
          (frame (make-frame (compiled-goal-slot-count compiled))))
-    (loop for (nil . slot) in (compiled-goal-variables compiled)
-          do (setf (svref frame slot) (fresh-variable machine)))
+    (loop for (symbol . slot) in (compiled-goal-variables compiled)
+          do (setf (svref frame slot) (fresh-variable machine symbol)))
     (setf (machine-continuation machine)
           (if next
               (make-continuation next (machine-frame machine) (machine-cut-barrier machine)
@@ -553,11 +553,11 @@ called from a goal whose successor is NEXT: a cut inside it is local."
 
 ;;; Clauses.
 
-(defun clause-enter-function (matchers rest-matcher slot-count head-slot-count variable-slot-count)
+(defun clause-enter-function (matchers rest-matcher slot-count head-slot-count variable-names)
   "The function entering a clause: match the arguments with MATCHERS (and
-the arguments after them with REST-MATCHER), then make the variables whose
-slots lie between HEAD-SLOT-COUNT and VARIABLE-SLOT-COUNT."
-  (declare (simple-vector matchers) (fixnum slot-count head-slot-count variable-slot-count))
+the arguments after them with REST-MATCHER), then make the variables of the
+slots from HEAD-SLOT-COUNT on, named by the vector VARIABLE-NAMES."
+  (declare (simple-vector matchers variable-names) (fixnum slot-count head-slot-count))
   (let ((arity (length matchers)))
     (lambda (machine arguments)
       (declare (simple-vector arguments))
@@ -568,8 +568,9 @@ slots lie between HEAD-SLOT-COUNT and VARIABLE-SLOT-COUNT."
                    (or (null rest-matcher)
                        (funcall (the function rest-matcher) machine frame
                                 (coerce (subseq arguments arity) 'list))))
-          (loop for slot from head-slot-count below variable-slot-count
-                do (setf (svref frame slot) (fresh-variable machine)))
+          (loop for name across variable-names
+                for slot from head-slot-count
+                do (setf (svref frame slot) (fresh-variable machine name)))
           frame)))))
 
 (defun compile-clause (head body group)
@@ -600,7 +601,9 @@ slots lie between HEAD-SLOT-COUNT and VARIABLE-SLOT-COUNT."
                              ((consp first-argument) :cons)
                              (t :constant))
                        first-argument
-                       (clause-enter-function matchers rest-matcher
-                                              (compilation-slot-count compilation)
-                                              head-slot-count variable-slot-count)
+                       (clause-enter-function
+                        matchers rest-matcher (compilation-slot-count compilation) head-slot-count
+                        (coerce (loop for slot from head-slot-count below variable-slot-count
+                                      collect (car (rassoc slot (compilation-slots compilation))))
+                                'simple-vector))
                        goal))))))

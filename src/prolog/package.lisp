@@ -10,7 +10,7 @@
    #:def-fact-group #:<- #:remove-fact-group
    ;; predicates written in Lisp
    #:def-prolog-handler #:def-prolog-primitive
-   #:unify-terms #:unbound-variable-p #:resolved-term #:ground-term-p
+   #:unify-terms #:unbound-variable-p #:resolved-term #:term-pattern #:ground-term-p
    #:list-solutions #:vector-solutions #:candidate-solutions
    ;; unification of patterns under binding sets, for handlers
    #:unify #:unify-p

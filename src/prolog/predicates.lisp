@@ -163,11 +163,7 @@ DEFINER says what defined it."
 symbol of the predicate's name, unbound variables ?symbols."
   (let ((map (make-variable-map)))
     (cons (make-symbol (predicate-name predicate))
-          (map 'list (lambda (argument)
-                       (map-term (lambda (variable)
-                                   (or (lvar-name variable) (variable-symbol variable map)))
-                                 argument))
-               arguments))))
+          (map 'list (lambda (argument) (export-term argument map)) arguments))))
 
 (defun try-clause (machine clause arguments continuation cut-barrier)
   "Enter CLAUSE with ARGUMENTS: when its head matches, set MACHINE's

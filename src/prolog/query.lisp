@@ -49,8 +49,7 @@ variables."
   (let ((map nil)
         (frame (query-frame query)))
     (flet ((unbound-symbol (variable)
-             (or (lvar-name variable)
-                 (variable-symbol variable (or map (setf map (make-variable-map)))))))
+             (variable-symbol variable (or map (setf map (make-variable-map))))))
       (let ((bindings
               (loop for (symbol . slot) in (query-variables query)
                     for variable = (svref frame slot)

@@ -77,15 +77,27 @@ stands for."
   (pairs '()))
 
 (defun variable-symbol (variable map)
-  "The ?symbol standing for the logic VARIABLE under MAP, made on first use."
+  "The ?symbol standing for the logic VARIABLE under MAP, chosen on first use:
+the symbol the variable was written as, as in CRAM, unless another variable
+of MAP stands for it already; else a new one."
   (or (cdr (assoc variable (variable-map-pairs map)))
-      (let ((symbol (gensym "?G")))
+      (let* ((name (lvar-name variable))
+             (symbol (if (and name (not (rassoc name (variable-map-pairs map))))
+                         name
+                         (gensym "?G"))))
         (push (cons variable symbol) (variable-map-pairs map))
         symbol)))
 
 (defun export-term (term map)
   "TERM resolved, each unbound logic variable replaced by its ?symbol under MAP."
   (map-term (lambda (variable) (variable-symbol variable map)) term))
+
+(defun term-pattern (term)
+  "Inside a primitive: the term TERM as Lisp data, as lisp-fun hands its
+arguments to Lisp: resolved, each unbound variable replaced by the ?symbol it
+was written as (as in CRAM, so that data holding ?symbols, such as a task's
+path with its (perform ?designator), comes back as it went in)."
+  (export-term term (make-variable-map)))
 
 (defun import-term (machine pattern map)
   "PATTERN with its ?symbols replaced by logic variables of MACHINE: a
@@ -96,7 +108,7 @@ Parts without ?symbols are shared."
              (cond ((is-unnamed-var pattern) (fresh-variable machine))
                    ((is-var pattern)
                     (or (car (rassoc pattern (variable-map-pairs map)))
-                        (let ((fresh (fresh-variable machine)))
+                        (let ((fresh (fresh-variable machine pattern)))
                           (push (cons fresh pattern) (variable-map-pairs map))
                           fresh)))
                    ((consp pattern)

@@ -2,4 +2,12 @@
 
 (defpackage #:cram-xform.reasoning
   (:use #:cl)
-  (:nicknames))
+  (:nicknames)
+  (:export
+   ;; what a task did, read off its designator
+   #:*location-distance-threshold*
+   #:task-designator #:task-action-type #:task-location-description
+   #:task-object-description #:task-target-pose
+   ;; the Lisp-side index
+   #:find-task-tree #:task-tree-index #:tasks-of-type #:tasks-with-location
+   #:tasks-with-object #:task-at-path #:indexed-task-path))

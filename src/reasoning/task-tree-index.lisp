@@ -1,0 +1,238 @@
+;;;; The Lisp-side index of a task tree: its actions by type, location and object description, and its paths.
+
+(in-package #:cram-xform.reasoning)
+
+;;; The thesis' finding (3.1.4): filter the tree in Lisp and hand Prolog only
+;;; the candidates.  Each task tree gets an index that lists its action nodes
+;;; by action type, by (type . location description) and by (type . object
+;;; description), each list in tree order (parents before children, children
+;;; in order), so that answers come in the same order whether the tree is
+;;; live or loaded from a trace.  It also remembers the paths it was asked
+;;; about, both ways, and, for nodes with many children, the children by
+;;; path part.
+;;;
+;;; A tree's index is made when its top-level plan starts its first run and
+;;; kept current by an observer of the tree: a node added at the end of the
+;;; tree order (as every node of a run is, in a tree growing by its first
+;;; run) is simply appended.  Anything else (a later run, which may record
+;;; new designators in old nodes; a structural edit; a node added elsewhere)
+;;; makes the index stale, and the next query rebuilds it with one walk over
+;;; the tree.  A tree that never ran here (a loaded trace) is indexed by the
+;;; first query.  The index holds no reference to its tree, so that a tree
+;;; nobody keeps goes away with its index.
+
+(defconstant +child-table-threshold+ 32
+  "From how many children on a node's children are found by path part through
+a hash table rather than by walking its children list.")
+
+(defstruct (task-tree-index (:constructor make-task-tree-index ()) (:copier nil))
+  "The index of one task tree (see the file's comment).  VALID is false when
+it must be rebuilt; SPINE lists (node . cell) from the last node in tree
+order up to the root, CELL being the cons of the node's children list that
+holds its last child (NIL when it has none)."
+  (lock (sb-thread:make-mutex :name "task tree index"))
+  (valid nil)
+  (by-type (make-hash-table :test 'eq))
+  (by-location (make-hash-table :test 'equal))
+  (by-object (make-hash-table :test 'equal))
+  (paths (make-hash-table :test 'eq))
+  (nodes-by-path (make-hash-table :test 'equal))
+  (child-tables (make-hash-table :test 'eq))
+  (spine '()))
+
+(defvar *task-tree-indexes* (make-hash-table :test 'eq :weakness :key :synchronized t)
+  "The index of each task tree that has one.")
+
+(defun clear-task-tree-index (index)
+  "Empty INDEX."
+  (dolist (table (list (task-tree-index-by-type index) (task-tree-index-by-location index)
+                       (task-tree-index-by-object index) (task-tree-index-paths index)
+                       (task-tree-index-nodes-by-path index)
+                       (task-tree-index-child-tables index)))
+    (clrhash table))
+  (setf (task-tree-index-spine index) '()))
+
+(defun add-to-bucket (table key node)
+  "Append NODE to the list of KEY in TABLE."
+  (vector-push-extend node (or (gethash key table)
+                               (setf (gethash key table)
+                                     (make-array 4 :adjustable t :fill-pointer 0)))))
+
+(defun index-node (index node)
+  "Enter NODE, the last node in tree order so far, into INDEX's lists."
+  (let* ((designator (task-designator node))
+         (type (and designator (designator-action-type designator))))
+    (when type
+      (add-to-bucket (task-tree-index-by-type index) type node)
+      (let ((location (property-description designator :location)))
+        (when location
+          (add-to-bucket (task-tree-index-by-location index) (cons type location) node)))
+      (let ((object (property-description designator :object)))
+        (when object
+          (add-to-bucket (task-tree-index-by-object index) (cons type object) node)))))
+  (let ((parent (cpl:task-tree-node-parent node)))
+    (when parent
+      (let ((table (gethash parent (task-tree-index-child-tables index))))
+        (when table
+          (setf (gethash (cons (cpl:task-tree-node-form node) (cpl:task-tree-node-call-number node))
+                         table)
+                node))))))
+
+(defun rebuild-task-tree-index (index tree)
+  "Fill INDEX anew from TREE."
+  (clear-task-tree-index index)
+  (cpl:map-task-tree (lambda (node) (index-node index node)) tree)
+  (setf (task-tree-index-spine index)
+        (let ((spine '()))
+          (loop for node = tree then (car (cdr (first spine)))
+                for cell = (last (cpl:task-tree-node-children node))
+                do (push (cons node cell) spine)
+                while cell)
+          spine)
+        (task-tree-index-valid index) t)
+  index)
+
+(defun note-node-added (index node)
+  "Take NODE, just added to the tree, into INDEX when it comes last in tree
+order; otherwise make INDEX stale."
+  (when (task-tree-index-valid index)
+    (let ((parent (cpl:task-tree-node-parent node))
+          (spine (task-tree-index-spine index)))
+      (loop while (and spine (not (eq (car (first spine)) parent)))
+            do (pop spine))
+      (let* ((entry (first spine))
+             (cell (cdr entry))
+             (next-cell (if cell (cdr cell) (and parent (cpl:task-tree-node-children parent)))))
+        (if (and entry (consp next-cell) (eq (car next-cell) node) (null (cdr next-cell))
+                 (null (cpl:task-tree-node-children node)))
+            (progn
+              (setf (cdr entry) next-cell
+                    (task-tree-index-spine index) (cons (cons node nil) spine))
+              (index-node index node))
+            (setf (task-tree-index-valid index) nil))))))
+
+(defun note-task-tree-event (index event node)
+  "Keep INDEX current on EVENT about NODE in its tree."
+  (sb-thread:with-mutex ((task-tree-index-lock index))
+    (case event
+      (:node-added (note-node-added index node))
+      (:run-started
+       (when (cpl:task-tree-node-children node)
+         (setf (task-tree-index-valid index) nil)))
+      ((:node-inserted :node-removed :node-moving :node-moved)
+       (setf (task-tree-index-valid index) nil)))))
+
+(defun install-task-tree-index (tree)
+  "Make an index for TREE and let an observer of TREE keep it current."
+  (let ((index (make-task-tree-index)))
+    (if (cpl:task-tree-node-children tree)
+        (setf (task-tree-index-valid index) nil)
+        (setf (task-tree-index-spine index) (list (cons tree nil))
+              (task-tree-index-valid index) t))
+    (cpl:add-task-tree-observer (lambda (event node)
+                                  (if (eq event :tree-removed)
+                                      (remhash node *task-tree-indexes*)
+                                      (note-task-tree-event index event node)))
+                                tree)
+    (setf (gethash tree *task-tree-indexes*) index)))
+
+(defun ensure-task-tree-index (tree)
+  "The index of TREE, made (and its observer installed) when it has none."
+  (or (gethash tree *task-tree-indexes*)
+      (sb-ext:with-locked-hash-table (*task-tree-indexes*)
+        (or (gethash tree *task-tree-indexes*)
+            (install-task-tree-index tree)))))
+
+(defun notice-task-tree-run (event node)
+  "The global observer: index each task tree from the start of its first run
+here on."
+  (when (eq event :run-started)
+    (ensure-task-tree-index node)))
+
+(cpl:add-task-tree-observer 'notice-task-tree-run)
+
+(defun task-tree-index (tree)
+  "The index of the task tree TREE, made or rebuilt when it is missing or
+stale.  Call it holding no index lock."
+  (let ((index (ensure-task-tree-index tree)))
+    (unless (task-tree-index-valid index)
+      (sb-thread:with-mutex ((task-tree-index-lock index))
+        (unless (task-tree-index-valid index)
+          (rebuild-task-tree-index index tree))))
+    index))
+
+(defun index-bucket (table key)
+  "The nodes of KEY in TABLE, a vector (possibly empty)."
+  (or (gethash key table) #()))
+
+(defun tasks-of-type (tree type)
+  "The nodes of TREE that performed an action (or motion) of TYPE, in tree
+order, as a vector the caller must not change."
+  (let ((index (task-tree-index tree)))
+    (sb-thread:with-mutex ((task-tree-index-lock index))
+      (index-bucket (task-tree-index-by-type index) type))))
+
+(defun tasks-with-location (tree type location-description)
+  "The nodes of TREE that performed an action of TYPE with a location of
+LOCATION-DESCRIPTION, in tree order, as a vector the caller must not change."
+  (let ((index (task-tree-index tree)))
+    (sb-thread:with-mutex ((task-tree-index-lock index))
+      (index-bucket (task-tree-index-by-location index) (cons type location-description)))))
+
+(defun tasks-with-object (tree type object-description)
+  "The nodes of TREE that performed an action of TYPE on an object of
+OBJECT-DESCRIPTION, in tree order, as a vector the caller must not change."
+  (let ((index (task-tree-index tree)))
+    (sb-thread:with-mutex ((task-tree-index-lock index))
+      (index-bucket (task-tree-index-by-object index) (cons type object-description)))))
+
+;;; Paths.
+
+(defun indexed-task-path (node)
+  "The path of NODE, remembered by its tree's index (the same list each time:
+callers must not change it)."
+  (let ((tree (cpl:task-tree-node-root node)))
+    (if (null tree)
+        (cpl:task-tree-node-path node)
+        (let ((index (task-tree-index tree)))
+          (sb-thread:with-mutex ((task-tree-index-lock index))
+            (let ((paths (task-tree-index-paths index)))
+              (or (gethash node paths)
+                  (let ((path (cpl:task-tree-node-path node)))
+                    (setf (gethash path (task-tree-index-nodes-by-path index)) node
+                          (gethash node paths) path)))))))))
+
+(defun child-by-path-part (index parent path-part)
+  "The child of PARENT at PATH-PART, or NIL."
+  (multiple-value-bind (form call-number) (cpl:parse-path-part path-part)
+    (let ((children (cpl:task-tree-node-children parent)))
+      (if (nthcdr +child-table-threshold+ children)
+          (let ((table (or (gethash parent (task-tree-index-child-tables index))
+                           (let ((table (make-hash-table :test 'equal)))
+                             (dolist (child children)
+                               (setf (gethash (cons (cpl:task-tree-node-form child)
+                                                    (cpl:task-tree-node-call-number child))
+                                              table)
+                                     child))
+                             (setf (gethash parent (task-tree-index-child-tables index)) table)))))
+            (values (gethash (cons form call-number) table)))
+          (find-if (lambda (child)
+                     (and (= (cpl:task-tree-node-call-number child) call-number)
+                          (equal (cpl:task-tree-node-form child) form)))
+                   children)))))
+
+(defun task-at-path (tree path)
+  "The node of TREE at PATH (read from right to left; NIL is the root), or NIL."
+  (if (null path)
+      tree
+      (let ((index (task-tree-index tree)))
+        (sb-thread:with-mutex ((task-tree-index-lock index))
+          (let ((nodes-by-path (task-tree-index-nodes-by-path index)))
+            (or (gethash path nodes-by-path)
+                (let ((node tree))
+                  (dolist (path-part (reverse path))
+                    (setf node (child-by-path-part index node path-part))
+                    (unless node
+                      (return)))
+                  (when node
+                    (setf (gethash path nodes-by-path) node)))))))))
