@@ -67,3 +67,24 @@ timestamp, reference and effectiveness."
               (is (equal (desig:reference saved) (list 'test-wiping-plan
                                                        (desig:current-desig object))))
               (is (cpl:task-trees-equal tree loaded)))))))))
+
+(defun test-self-plan (designator)
+  "A plan that takes its own action designator."
+  (desig:desig-prop-value designator :type))
+
+(prolog:def-fact-group test-self-groundings (desig:action-grounding)
+  (prolog:<- (desig:action-grounding ?designator (test-self-plan ?designator))
+    (desig:desig-prop ?designator (:type :test-self))))
+
+(cpl:def-top-level-cram-function traced-self ()
+  (exe:perform (desig:an action (type test-self))))
+
+(test a-grounding-holding-its-own-designator-survives-a-trace
+  (with-temporary-directory (directory)
+    (cpl:with-fresh-task-trees ()
+      (is (eq :test-self (traced-self)))
+      (let* ((tree (cpl:get-top-level-task-tree 'traced-self))
+             (loaded (cpl:load-task-tree (cpl:save-task-tree tree (merge-pathnames "self.lisp" directory))))
+             (designator (exe:perform-node-designator
+                          (find-if #'exe:perform-node-p (cpl:flatten-task-tree loaded)))))
+        (is (equal (list 'test-self-plan designator) (desig:reference designator)))))))
