@@ -54,6 +54,12 @@
     (is (eq 'f (first value)))
     (is (cut:is-var (second value)))))
 
+(test unbound-variables-reach-lisp-as-the-symbols-they-were-written-as
+  (let ((path '((goal (perform ?designator)) (top-level plan))))
+    (is-true (provable-p '(lisp-pred equal ?path ((goal (perform ?designator)) (top-level plan)))
+                         `((?path . ,path))))
+    (is (equal (list path) (values-of '?copy '(lisp-fun copy-tree ?path ?copy) `((?path . ,path)))))))
+
 (test a-query-that-does-not-parse-signals-a-syntax-error-naming-it
   (handler-case (progn (prolog:prolog '(and (test-natural ?n) "a string")) (fail "no condition"))
     (prolog:prolog-syntax-error (condition)
