@@ -82,68 +82,71 @@ resting on it in a 10 x 10 grid, kept awake; the world and the boxes' handles."
   (when peer
     (figure label (/ peer ours) "" "at most 1.3")))
 
-(defun measure-physics (world boxes)
-  "Our physics figures on WORLD with its 100 BOXES, as an alist (label . rate)."
-  (let* ((singles (map 'vector (lambda (body) (cram-xform.ffi:body-handle-array (list body))) boxes))
-         (flag (make-array 1 :element-type '(signed-byte 32)))
-         (flags (make-array 100 :element-type '(signed-byte 32)))
-         (rays (cram-xform.ffi:make-double-array 600))
-         (bodies (make-array 100 :element-type '(unsigned-byte 64)))
-         (hits (cram-xform.ffi:make-double-array 700)))
-    (loop for body across boxes
-          for start from 0 by 6
-          for pose = (cram-xform.ffi:body-pose body)
-          do (replace rays (list (aref pose 0) (aref pose 1) 1d0 (aref pose 0) (aref pose 1) -1d0)
-                      :start1 start))
-    (let ((froms (loop for start from 0 below 600 by 6 collect (subseq rays start (+ start 3))))
-          (tos (loop for start from 0 below 600 by 6 collect (subseq rays (+ start 3) (+ start 6)))))
-      (prog1
-          (list (cons "our steps"
-                      (processor-rate (lambda () (cram-xform.ffi:step-physics-world world 0.01d0 1))))
-                (cons "our single contact tests"
-                      (processor-rate (lambda ()
-                                        (loop for single across singles
-                                              do (cram-xform.ffi:bodies-contact-test single 0 flag)))
-                                      :operations-per-call 100))
-                (cons "our batched contact tests"
-                      (processor-rate (lambda () (cram-xform.ffi:bodies-contact-test boxes 0 flags))
-                                      :operations-per-call 100))
-                (cons "our single ray tests"
-                      (processor-rate (lambda ()
-                                        (loop for from in froms
-                                              for to in tos
-                                              do (cram-xform.ffi:ray-test world from to)))
-                                      :operations-per-call 100))
-                (cons "our batched ray tests"
-                      (processor-rate (lambda () (cram-xform.ffi:ray-test-batch world rays bodies hits))
-                                      :operations-per-call 100)))
-        (assert (every #'plusp flags) () "The resting boxes do not touch the ground.")
-        (assert (notany #'zerop bodies) () "A ray down onto a box missed it.")))))
-
-(define-benchmark physics-against-bullet (:layer :world)
+(defun measure-physics ()
+  "Our physics figures on a fresh scene of 100 resting boxes, as an alist (label
+. rate).  The queries come first, on the boxes as they settled; the steps come
+last, since how many a measurement takes depends on the machine."
   (multiple-value-bind (world boxes) (resting-boxes-world)
     (unwind-protect
-         (let ((figures (best-figures (lambda () (measure-physics world boxes)))))
-           (flet ((rate (label) (cdr (assoc label figures :test #'string=))))
-             (let ((peer-steps (rate "steps per second"))
-                   (peer-contacts (rate "contact tests per second"))
-                   (peer-rays (rate "ray tests per second")))
-               (figure "physics steps per second, 100 boxes resting on a plane" (rate "our steps") "1/s")
-               (when peer-steps (figure "  the same in C++ against Bullet" peer-steps "1/s"))
-               (ratio-figure "  ratio (C++ rate / ours)" (rate "our steps") peer-steps)
-               (figure "contact tests of one box per second, one call each"
-                       (rate "our single contact tests") "1/s")
-               (figure "contact tests of one box per second, batched 100 per call"
-                       (rate "our batched contact tests") "1/s")
-               (when peer-contacts (figure "  the same in C++ against Bullet" peer-contacts "1/s"))
-               (ratio-figure "  ratio, one call each" (rate "our single contact tests") peer-contacts)
-               (ratio-figure "  ratio, batched" (rate "our batched contact tests") peer-contacts)
-               (figure "ray tests per second, one call each" (rate "our single ray tests") "1/s")
-               (figure "ray tests per second, batched 100 per call" (rate "our batched ray tests") "1/s")
-               (when peer-rays (figure "  the same in C++ against Bullet" peer-rays "1/s"))
-               (ratio-figure "  ratio, one call each" (rate "our single ray tests") peer-rays)
-               (ratio-figure "  ratio, batched" (rate "our batched ray tests") peer-rays))))
+         (let* ((singles (map 'vector (lambda (body) (cram-xform.ffi:body-handle-array (list body)))
+                              boxes))
+                (flag (make-array 1 :element-type '(signed-byte 32)))
+                (flags (make-array 100 :element-type '(signed-byte 32)))
+                (rays (cram-xform.ffi:make-double-array 600))
+                (bodies (make-array 100 :element-type '(unsigned-byte 64)))
+                (hits (cram-xform.ffi:make-double-array 700)))
+           (loop for body across boxes
+                 for start from 0 by 6
+                 for pose = (cram-xform.ffi:body-pose body)
+                 do (replace rays (list (aref pose 0) (aref pose 1) 1d0 (aref pose 0) (aref pose 1) -1d0)
+                             :start1 start))
+           (let ((froms (loop for start from 0 below 600 by 6 collect (subseq rays start (+ start 3))))
+                 (tos (loop for start from 0 below 600 by 6 collect (subseq rays (+ start 3) (+ start 6)))))
+             (prog1
+                 (list (cons "our single contact tests"
+                             (processor-rate (lambda ()
+                                               (loop for single across singles
+                                                     do (cram-xform.ffi:bodies-contact-test single 0 flag)))
+                                             :operations-per-call 100))
+                       (cons "our batched contact tests"
+                             (processor-rate (lambda () (cram-xform.ffi:bodies-contact-test boxes 0 flags))
+                                             :operations-per-call 100))
+                       (cons "our single ray tests"
+                             (processor-rate (lambda ()
+                                               (loop for from in froms
+                                                     for to in tos
+                                                     do (cram-xform.ffi:ray-test world from to)))
+                                             :operations-per-call 100))
+                       (cons "our batched ray tests"
+                             (processor-rate (lambda () (cram-xform.ffi:ray-test-batch world rays bodies hits))
+                                             :operations-per-call 100))
+                       (cons "our steps"
+                             (processor-rate (lambda () (cram-xform.ffi:step-physics-world world 0.01d0 1)))))
+               (assert (every #'plusp flags) () "The resting boxes do not touch the ground.")
+               (assert (notany #'zerop bodies) () "A ray down onto a box missed it."))))
       (cram-xform.ffi:destroy-physics-world world))))
+
+(define-benchmark physics-against-bullet (:layer :world)
+  (let ((figures (best-figures #'measure-physics)))
+    (flet ((rate (label) (cdr (assoc label figures :test #'string=))))
+      (let ((peer-steps (rate "steps per second"))
+            (peer-contacts (rate "contact tests per second"))
+            (peer-rays (rate "ray tests per second")))
+        (figure "physics steps per second, 100 boxes resting on a plane" (rate "our steps") "1/s")
+        (when peer-steps (figure "  the same in C++ against Bullet" peer-steps "1/s"))
+        (ratio-figure "  ratio (C++ rate / ours)" (rate "our steps") peer-steps)
+        (figure "contact tests of one box per second, one call each"
+                (rate "our single contact tests") "1/s")
+        (figure "contact tests of one box per second, batched 100 per call"
+                (rate "our batched contact tests") "1/s")
+        (when peer-contacts (figure "  the same in C++ against Bullet" peer-contacts "1/s"))
+        (ratio-figure "  ratio, one call each" (rate "our single contact tests") peer-contacts)
+        (ratio-figure "  ratio, batched" (rate "our batched contact tests") peer-contacts)
+        (figure "ray tests per second, one call each" (rate "our single ray tests") "1/s")
+        (figure "ray tests per second, batched 100 per call" (rate "our batched ray tests") "1/s")
+        (when peer-rays (figure "  the same in C++ against Bullet" peer-rays "1/s"))
+        (ratio-figure "  ratio, one call each" (rate "our single ray tests") peer-rays)
+        (ratio-figure "  ratio, batched" (rate "our batched ray tests") peer-rays)))))
 
 ;;; Rendering: one visibility computation (the renders behind it) of a cup on
 ;;; the sink counter from about where the PR2's head camera is, in the kitchen

@@ -103,9 +103,6 @@ int main(int argc, char **argv) {
   }
   for (int step = 0; step < 100; ++step) world.stepSimulation(0.01, 0, 0.01);
 
-  std::printf("steps per second: %.1f\n",
-              rate(1, [&]() { world.stepSimulation(0.01, 0, 0.01); }));
-
   int touching = 0;
   std::printf("contact tests per second: %.1f\n", rate(100, [&]() {
                 for (auto &body : boxes) {
@@ -129,6 +126,10 @@ int main(int argc, char **argv) {
                   hits += callback.hasHit();
                 }
               }));
+  // Steps last: how many a second takes depends on the machine, and the
+  // queries must see the same resting boxes in every run.
+  std::printf("steps per second: %.1f\n",
+              rate(1, [&]() { world.stepSimulation(0.01, 0, 0.01); }));
   std::printf("boxes touching, rays hitting (checks): %d %d\n", touching > 0, hits > 0);
 
   for (auto &body : boxes) world.removeRigidBody(body.get());
