@@ -25,9 +25,16 @@
   (:documentation "bullet-wrapper refused a handle that was null, freed or of
 the wrong kind."))
 
+(setf (documentation 'bullet-wrapper-error-status 'function)
+      "The status of the failed call, a keyword such as :cxb-parse-error."
+      (documentation 'bullet-wrapper-error-function 'function)
+      "The name of the C function whose call failed."
+      (documentation 'bullet-wrapper-error-message 'function)
+      "What bullet-wrapper said was wrong.")
+
 (defun signal-status (status function-name)
   "Signal the condition for the failure STATUS of FUNCTION-NAME."
-  (let ((name (intern (%status-name status) :keyword))
+  (let ((name (intern (substitute #\- #\_ (%status-name status)) :keyword))
         (message (%last-error-message)))
     (error (if (= status 1) 'invalid-handle-error 'bullet-wrapper-error)
            :status name :function function-name :message message)))

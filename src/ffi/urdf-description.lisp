@@ -351,11 +351,6 @@ colon-separated string."
             (make-kinematic-model-of-urdf handle (map 'simple-vector #'urdf-link-name links)))
       description)))
 
-(defun status-keyword (status)
-  "The status keyword STATUS in the form :cxb-parse-error, whichever of - or _
-separates its words."
-  (intern (substitute #\- #\_ (symbol-name status)) :keyword))
-
 (defun call-loading-urdf (source load)
   "Call LOAD, a function of a pointer to a handle that calls a cxb_urdf_load
 function, and return the description of the model it loaded; failures become
@@ -363,7 +358,7 @@ function, and return the description of the model it loaded; failures become
   (cffi:with-foreign-object (out-model :uint64)
     (handler-case (funcall load out-model)
       (bullet-wrapper-error (condition)
-        (let ((status (status-keyword (bullet-wrapper-error-status condition)))
+        (let ((status (bullet-wrapper-error-status condition))
               (message (bullet-wrapper-error-message condition)))
           (if (eq status :cxb-parse-error)
               (error 'urdf-parse-error

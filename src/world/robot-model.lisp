@@ -37,7 +37,7 @@ each link.  Its pose is its root link's."))
       (:mesh
        (unless (ffi:urdf-geometry-mesh-found-p geometry)
          (error 'ffi:mesh-file-error :path (ffi:urdf-geometry-mesh-file geometry)
-                                     :function 'geometry-shape :status :cxb_file_error
+                                     :function 'geometry-shape :status :cxb-file-error
                                      :message (format nil "the mesh file ~a (~a) does not exist"
                                                       (ffi:urdf-geometry-mesh-file geometry)
                                                       (ffi:urdf-geometry-mesh-uri geometry))))

@@ -63,7 +63,7 @@
     (let ((condition (handler-case (ffi:step-physics-world world 0 1)
                        (ffi:bullet-wrapper-error (error) error))))
       (is (typep condition 'ffi:bullet-wrapper-error))
-      (is (eq :cxb_invalid_argument (ffi:bullet-wrapper-error-status condition))))))
+      (is (eq :cxb-invalid-argument (ffi:bullet-wrapper-error-status condition))))))
 
 (test bodies-are-listed-in-creation-order
   (ffi:with-physics-world (world)

@@ -165,9 +165,7 @@
             (namestring (cram-xform.tests:fixture-file "two-link-arm.urdf")) "" 0 out-model))
           (fail "The C API loaded a URDF with a missing mesh."))
       (cram-xform.ffi:bullet-wrapper-error (condition)
-        (is (string-equal "cxb_file_error"
-                          (substitute #\_ #\- (string (cram-xform.ffi:bullet-wrapper-error-status
-                                                         condition)))))
+        (is (eq :cxb-file-error (cram-xform.ffi:bullet-wrapper-error-status condition)))
         (is (search "finger.stl (link finger_link, visual)"
                     (cram-xform.ffi:bullet-wrapper-error-message condition)))))))
 
