@@ -40,4 +40,40 @@
    #:release-object
    ;; reachability.lisp
    #:*collision-free-attempts* #:with-joint-states #:configuration-collisions #:reachable-p
-   #:gripper-allowed-collisions #:grasp-configurations))
+   #:gripper-allowed-collisions #:grasp-configurations
+   ;; projection-clock.lisp
+   #:projection-clock #:projection-clock-p #:make-projection-clock #:projection-clock-time
+   #:projection-clock-motion-count #:*current-projection-clock* #:advance-projection-clock
+   #:with-projection-clock
+   ;; time-model.lisp
+   #:*motion-setup-time* #:*failed-motion-time* #:*base-translation-speed*
+   #:*base-rotation-speed* #:*tool-speed* #:*arm-joint-speed* #:*torso-speed* #:*head-speed*
+   #:*gripper-time* #:*perception-time* #:base-motion-duration #:torso-motion-duration
+   #:arm-motion-duration #:head-motion-duration #:gripper-motion-duration #:perception-duration
+   ;; motion-records.lisp
+   #:motion-record-p #:motion-record-type #:motion-record-property #:motion-record-start-time
+   #:motion-record-end-time #:motion-record-succeeded-p #:task-tree-motion-records
+   #:navigation-poses #:tool-poses
+   ;; process-modules.lisp
+   #:*projected-robot* #:projected-robot #:def-process-module #:process-module
+   #:process-module-p #:process-module-name #:process-module-commands #:find-process-module
+   #:process-module-names #:*running-process-modules* #:with-process-modules-running
+   #:matching-process-module #:matching-process-modules
+   ;; motion-designators.lisp: the commands
+   #:move-base #:move-torso #:move-head #:detect #:move-gripper #:move-tcp #:move-arm-joints
+   #:move-environment-joint
+   ;; robot-collisions.lisp
+   #:carried-objects #:robot-world-collisions
+   ;; ptu.lisp
+   #:head-angles
+   ;; perception.lisp
+   #:*perception-image-width* #:*perception-image-height* #:*perception-visibility-threshold*
+   #:*perception-miss-probability* #:perception-camera
+   ;; gripper-module.lisp
+   #:*carrier-types* #:held-objects #:object-between-fingers
+   ;; environment-module.lisp
+   #:*environment-joint-speed*
+   ;; projected-robot.lisp
+   #:*projection-process-modules* #:with-projected-robot #:with-simulated-robot
+   ;; location-validators.lisp
+   #:reachable-for-validator #:visible-for-validator))

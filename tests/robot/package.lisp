@@ -1,7 +1,8 @@
 ;;;; The robot layer's test package and suite.
 
 (defpackage #:cram-xform.robot.tests
-  (:use #:cl #:fiveam))
+  (:use #:cl #:fiveam)
+  (:local-nicknames (#:robot #:cram-xform.robot)))
 
 (in-package #:cram-xform.robot.tests)
 
