@@ -211,11 +211,24 @@ Lisp-side indexes."
 extensions, pp-plans)."
   :around-compile cram-xform-strict-compilation
   :depends-on ("alexandria" "cram-xform/utilities" "cram-xform/transforms"
-               "cram-xform/world" "cram-xform/language" "cram-xform/prolog"
-               "cram-xform/designators" "cram-xform/robot")
+               "cram-xform/ffi" "cram-xform/world" "cram-xform/language"
+               "cram-xform/prolog" "cram-xform/designators" "cram-xform/robot")
   :pathname "src/plans/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "robot-knowledge")
+               (:file "time-accounting")
+               (:file "atomic-actions")
+               (:file "searching")
+               (:file "manipulation-poses")
+               (:file "picking-up")
+               (:file "placing")
+               (:file "fetching")
+               (:file "delivering")
+               (:file "transporting")
+               (:file "containers")
+               (:file "carrier-locations")
+               (:file "action-groundings")))
 
 (defsystem "cram-xform/transformation"
   :description "The transformation rule registry and the three rules (nickname plt)."

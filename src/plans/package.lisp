@@ -2,4 +2,33 @@
 
 (defpackage #:cram-xform.plans
   (:use #:cl)
-  (:nicknames #:pp-plans))
+  (:nicknames #:pp-plans)
+  (:local-nicknames (#:ffi #:cram-xform.ffi))
+  (:export
+   ;; robot-knowledge.lisp
+   #:*arm-preference* #:plan-robot #:held-object #:free-arms #:object-world-object
+   #:object-arm #:next-location-solution
+   ;; time-accounting.lisp
+   #:*accounted-functions* #:time-accounts #:make-time-accounts #:with-time-accounting
+   #:time-account-seconds #:time-account-calls
+   ;; atomic-actions.lisp
+   #:*navigation-retries* #:*detection-retries*
+   #:navigate #:look #:detect #:park-arms
+   ;; searching.lisp
+   #:*search-retries* #:search-for-object
+   ;; manipulation-poses.lisp
+   #:pose-in-map #:held-object-offset #:placing-tool-poses #:feasible-grasp
+   #:feasible-placement
+   ;; picking-up.lisp, placing.lisp
+   #:pick-up #:*placement-check-seconds* #:place
+   ;; fetching.lisp, delivering.lisp, transporting.lisp
+   #:*fetch-retries* #:*delivery-retries* #:*target-retries*
+   #:fetch #:deliver #:transport
+   ;; containers.lisp
+   #:*container-retries* #:*container-types* #:container #:container-p #:find-container
+   #:container-environment #:container-link #:container-joint #:container-handle-link
+   #:container-open-position #:container-closed-position #:container-open-p
+   #:access-container #:close-container #:transport-from-container
+   ;; carrier-locations.lisp
+   #:*carrier-slots* #:*slot-clearance* #:carrier-location-generator
+   #:carrier-free-slot-poses))

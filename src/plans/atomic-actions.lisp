@@ -1,0 +1,79 @@
+;;;; The plans of the atomic actions: navigating, looking, detecting and parking the arms, each performing the robot's motions.
+
+(in-package #:cram-xform.plans)
+
+(defparameter *navigation-retries* 10
+  "How many other base poses navigating tries when the robot cannot stand at one.")
+
+(defparameter *detection-retries* 1
+  "How many more times detecting looks when perception saw nothing: perception
+may miss an object it sees (cram-xform.robot's miss probability).")
+
+(defun navigate (?location)
+  "Drive the base to the pose the location designator ?LOCATION designates.
+When the robot cannot stand there (it would collide), try the location's next
+solution, up to `*navigation-retries*' times; then the navigation failure
+goes up."
+  (cpl:with-retry-counters ((pose-retries *navigation-retries*))
+    (cpl:with-failure-handling
+        ((common-fail:navigation-pose-unreachable (failure)
+           (declare (ignore failure))
+           (cpl:do-retry pose-retries
+             (let ((next (next-location-solution ?location)))
+               (when next
+                 (setf ?location next)
+                 (cpl:retry))))))
+      (let ((?pose (desig:reference ?location)))
+        (exe:perform (desig:a motion (type going) (pose ?pose)))))))
+
+(defparameter *looking-target-kinds* '(:target :pose :object :frame :direction)
+  "The properties a looking action may name its target by, as the looking motion takes them.")
+
+(defun look (kind ?target)
+  "Turn the head to look at ?TARGET, given as KIND (one of
+`*looking-target-kinds*': a location designator, a pose, an object
+designator, a link name or the direction :forward).  A head that cannot turn
+there fails with the looking failure: only the caller can move the base to a
+better place, so the failure goes up."
+  (unless (member kind *looking-target-kinds*)
+    (cpl:fail 'common-fail:designator-error
+              :description (format nil "A looking action names its target by one of ~{~(~s~)~^, ~}, not ~s"
+                                   *looking-target-kinds* kind)))
+  (exe:perform (desig:make-designator :motion `((:type :looking) (,kind ,?target)))))
+
+(defun detect (?object)
+  "Detect the object the object designator ?OBJECT describes in the camera's
+view; returns its designator, resolved to what perception saw.  When
+perception sees nothing, look again up to `*detection-retries*' times; then
+object-not-found goes up."
+  (cpl:with-retry-counters ((detection-retries *detection-retries*))
+    (cpl:with-failure-handling
+        ((common-fail:object-not-found (failure)
+           (declare (ignore failure))
+           (cpl:do-retry detection-retries
+             (cpl:retry))))
+      (exe:perform (desig:a motion (type detecting) (object ?object))))))
+
+(defun park-arms (arms)
+  "Bring ARMS (a list of :left and :right; NIL for both) into the parked pose,
+objects they hold included.  When the robot would collide with both parked,
+park them one at a time, leaving an arm that cannot park where it is; fail
+with manipulation-goal-not-reached only when neither can."
+  (let ((arms (or arms cram-xform.robot:*arms*)))
+    (flet ((park (arms)
+             (let ((?left (and (member :left arms) :park))
+                   (?right (and (member :right arms) :park)))
+               (exe:perform (desig:a motion (type moving-arm-joints)
+                                     (when ?left (left-joint-states ?left))
+                                     (when ?right (right-joint-states ?right)))))))
+      (cpl:with-failure-handling
+          ((common-fail:manipulation-goal-not-reached ()
+             (when (rest arms)
+               (let ((parked (remove-if-not (lambda (arm)
+                                              (handler-case (progn (park (list arm)) t)
+                                                (common-fail:manipulation-goal-not-reached () nil)))
+                                            arms)))
+                 (when parked
+                   (return parked))))))
+        (park arms)
+        arms))))
