@@ -24,14 +24,16 @@
         ((typep object 'btr:object) (btr:name object))
         (t object)))
 
-(defun arm-allowed-collisions (arm mode object)
-  "The allowed collisions of a moving-tcp motion of ARM in collision MODE with
-the collision OBJECT (a name or NIL)."
+(defun arm-allowed-collisions (robot arm mode object)
+  "The allowed collisions of a moving-tcp motion of ROBOT's ARM in collision
+MODE with the collision OBJECT (a name or NIL: every item of ROBOT's world)."
   (ecase mode
     (:avoid-all '())
-    (:allow-hand (if object
-                     (gripper-allowed-collisions arm object)
-                     (mapcar (lambda (link) (list link t)) (gripper-links arm))))
+    (:allow-hand (loop for name in (if object
+                                       (list object)
+                                       (loop for each in (btr:objects (btr:world robot))
+                                             when (typep each 'btr:item) collect (btr:name each)))
+                       append (gripper-allowed-collisions arm name)))
     (:allow-all '((t t)))))
 
 (defun solve-arm-goals (robot goals mode object)
@@ -46,7 +48,7 @@ the arms' joints and the torso joint, or NIL and the last arm's failure reason."
                  (destructuring-bind (arm . goal) entry
                    (multiple-value-bind (solution reason)
                        (reachable-p robot arm goal :torso torso
-                                                   :allowed-collisions (arm-allowed-collisions arm mode object))
+                                                   :allowed-collisions (arm-allowed-collisions robot arm mode object))
                      (unless solution
                        (setf last-reason reason)
                        (return nil))
