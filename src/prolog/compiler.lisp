@@ -312,8 +312,32 @@ keep it in the frame's SLOT."
   "Remove the choicepoint of the construct kept in SLOT and all newer ones."
   (cut-to machine (choicepoint-previous (svref (machine-frame machine) slot))))
 
+(defun unification-goal-p (goal)
+  "True when GOAL is a well-formed (== lhs rhs)."
+  (and (consp goal) (symbolp (car goal)) (car goal) (string= (symbol-name (car goal)) "==")
+       (alexandria:proper-list-p goal) (= (length goal) 3)))
+
 (define-control-construct ("NOT") (compilation goal next cut)
   (check-construct-arity compilation goal 1 1)
+  (if (unification-goal-p (deref (second goal)))
+      (compile-not-unifiable compilation (deref (second goal)) next)
+      (compile-negation compilation goal next)))
+
+(defun compile-not-unifiable (compilation goal next)
+  "The goal closure of (not (== lhs rhs)), GOAL being the (== lhs rhs): a
+test, without the choicepoint a negation needs."
+  (let ((lhs (compile-term-builder compilation (second goal)))
+        (rhs (compile-term-builder compilation (third goal))))
+    (declare (function lhs rhs))
+    (lambda (machine)
+      (let ((frame (machine-frame machine)))
+        (unless (unifiable-p machine (funcall lhs machine frame) (funcall rhs machine frame))
+          (setf (machine-goal machine) next)
+          t)))))
+
+(defun compile-negation (compilation goal next)
+  "The goal closure of the negation GOAL, (not inner): fail when the inner
+goal has a solution."
   (let* ((slot (allocate-slot compilation))
          (succeeded (lambda (machine)
                       (cut-below-construct machine slot)

@@ -64,6 +64,12 @@ says how it was defined."
             (predicate-kind predicate) :lisp))
     functor))
 
+(defun running-query ()
+  "Inside a primitive: an object standing for the running query, the same
+for all its goals and different for any other query, for caches that must
+not outlive a query."
+  *machine*)
+
 (defun unify-terms (lhs rhs)
   "Inside a primitive: unify the terms LHS and RHS in the running query; true
 when they unify.  The bindings are undone when the prover backtracks."

@@ -177,6 +177,17 @@ been made: the machine undoes them when it backtracks."
         (machine-boundary machine) (choicepoint-serial choicepoint))
   choicepoint)
 
+(defun unifiable-p (machine lhs rhs)
+  "True when LHS and RHS unify, leaving no binding either way."
+  (let ((mark (machine-trail-top machine))
+        (boundary (machine-boundary machine)))
+    ;; Trail every binding, also of variables newer than the newest
+    ;; choicepoint, so that all of them can be undone.
+    (setf (machine-boundary machine) most-positive-fixnum)
+    (unwind-protect (machine-unify machine lhs rhs)
+      (undo-trail machine mark)
+      (setf (machine-boundary machine) boundary))))
+
 (defun push-choicepoint (machine resume goal frame cut-barrier continuation data extra)
   "Push on MACHINE a choicepoint going on with the registers GOAL, FRAME,
 CUT-BARRIER and CONTINUATION when RESUME resumes it, and return it."

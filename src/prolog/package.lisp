@@ -5,13 +5,13 @@
   (:nicknames #:prolog #:cram-prolog)
   (:export
    ;; queries
-   #:prolog
+   #:prolog #:map-solutions #:do-solutions
    ;; rules and facts
    #:def-fact-group #:<- #:remove-fact-group
    ;; predicates written in Lisp
    #:def-prolog-handler #:def-prolog-primitive
    #:unify-terms #:unbound-variable-p #:resolved-term #:term-pattern #:ground-term-p
-   #:list-solutions #:vector-solutions #:candidate-solutions
+   #:list-solutions #:vector-solutions #:candidate-solutions #:running-query
    ;; unification of patterns under binding sets, for handlers
    #:unify #:unify-p
    ;; conditions

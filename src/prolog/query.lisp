@@ -8,17 +8,30 @@
 ;;; the search, and the machine keeps nothing of the solutions it handed
 ;;; out.  Once the query has no more solutions the machine is dropped.
 
-(defstruct (query (:constructor make-query (source machine frame variables bindings))
+(defstruct (query (:constructor make-query (source machine frame variables other-bindings))
                   (:copier nil))
   "A running query: its SOURCE, MACHINE, the FRAME of its variables, the
-VARIABLES ((?symbol . slot) ...), the initial BINDINGS, and its STATUS:
-:new, :ready (between solutions), :running, :done or :aborted."
-  source machine frame variables bindings
+VARIABLES ((?symbol . slot) ...), the OTHER-BINDINGS (the initial bindings
+of variables not in the query), and its STATUS: :new, :ready (between
+solutions), :running, :done or :aborted."
+  source machine frame variables other-bindings
   (status :new))
+
+(defvar *compiled-queries* (make-hash-table :test 'eq :weakness :key :synchronized t)
+  "The compiled form of the queries asked, by the query itself: a program
+asks the same (quoted) query again and again.  A compiled goal is code, the
+same for every run, and it refers to predicates by their objects, which a
+redefinition changes in place; a predicate that disappears is still noticed
+when it is called.")
+
+(defun compiled-query (source)
+  "The compiled form of the query SOURCE, made once per query form."
+  (or (gethash source *compiled-queries*)
+      (setf (gethash source *compiled-queries*) (compile-goal-term source :query))))
 
 (defun start-query (source bindings)
   "A query of SOURCE, a goal, under the binding set BINDINGS, ready to run."
-  (let* ((compiled (compile-goal-term source :query))
+  (let* ((compiled (compiled-query source))
          (machine (make-machine))
          (frame (make-frame (compiled-goal-slot-count compiled)))
          (variables (compiled-goal-variables compiled))
@@ -37,7 +50,9 @@ VARIABLES ((?symbol . slot) ...), the initial BINDINGS, and its STATUS:
                                                          map))))))
       (setf (machine-goal machine) (and satisfiable (compiled-goal-goal compiled))
             (machine-frame machine) frame)
-      (let ((query (make-query source machine frame variables bindings)))
+      (let ((query (make-query source machine frame variables
+                               (remove-if (lambda (binding) (assoc (car binding) variables))
+                                          bindings))))
         (unless satisfiable
           (setf (query-status query) :done))
         query))))
@@ -59,9 +74,8 @@ variables."
                                     (cond ((consp value) (map-term #'unbound-symbol value))
                                           ((logic-variable-p value) (unbound-symbol value))
                                           (t value))))))
-        (append bindings
-                (remove-if (lambda (binding) (assoc (car binding) (query-variables query)))
-                           (query-bindings query)))))))
+        (let ((other-bindings (query-other-bindings query)))
+          (if other-bindings (append bindings other-bindings) bindings))))))
 
 (defun next-solution (query)
   "Compute QUERY's next solution.  Two values: its binding set and true, or
@@ -110,3 +124,23 @@ UNDEFINED-PREDICATE."
       (multiple-value-bind (solution found) (next-solution running)
         (when found
           (cont solution))))))
+
+(defun map-solutions (function query &optional bindings)
+  "Call FUNCTION on the binding set of each solution of QUERY under
+BINDINGS, one after the other, keeping none of them: unlike walking the lazy
+list of PROLOG, this holds the memory of one solution however many there
+are.  Returns the number of solutions."
+  (let ((running (start-query query bindings))
+        (count 0))
+    (loop
+      (multiple-value-bind (solution found) (next-solution running)
+        (unless found
+          (return count))
+        (incf count)
+        (funcall function solution)))))
+
+(defmacro do-solutions ((bindings query &optional initial-bindings) &body body)
+  "Run BODY with BINDINGS bound to the binding set of each solution of QUERY
+under INITIAL-BINDINGS in turn, keeping none of them (see MAP-SOLUTIONS).
+Returns the number of solutions."
+  `(map-solutions (lambda (,bindings) ,@body) ,query ,initial-bindings))

@@ -12,6 +12,7 @@
   "TERM with every logic variable (bound ones followed) replaced by what
 FUNCTION returns for it, FUNCTION being called on the unbound variables.
 Parts that do not change are shared."
+  (declare (optimize speed) (function function))
   (labels ((walk (term)
              (let ((term (deref term)))
                (cond ((logic-variable-p term) (funcall function term))
@@ -97,7 +98,10 @@ of MAP stands for it already; else a new one."
 arguments to Lisp: resolved, each unbound variable replaced by the ?symbol it
 was written as (as in CRAM, so that data holding ?symbols, such as a task's
 path with its (perform ?designator), comes back as it went in)."
-  (export-term term (make-variable-map)))
+  (let ((map nil))
+    (map-term (lambda (variable)
+                (variable-symbol variable (or map (setf map (make-variable-map)))))
+              term)))
 
 (defun import-term (machine pattern map)
   "PATTERN with its ?symbols replaced by logic variables of MACHINE: a

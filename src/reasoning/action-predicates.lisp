@@ -21,13 +21,20 @@ at LIMIT)."
       (when (>= (incf count) limit)
         (return nil)))))
 
+(defun whole-tree-p (root tree)
+  "True when every action node of TREE is under (or at) ROOT: ROOT is TREE,
+or the node of its top-level plan."
+  (or (eq root tree)
+      (and (eq (cpl:task-tree-node-parent root) tree)
+           (null (rest (cpl:task-tree-node-children tree))))))
+
 (defun action-solutions (tree root type function)
   "A generator calling FUNCTION on the candidates for an action of TYPE (a
 keyword, or NIL for any) under ROOT, a node of TREE, in tree order."
   (let ((bucket (and type (tasks-of-type tree type))))
     (cond ((null type)
            (prolog:candidate-solutions (subtree-walker root) function))
-          ((eq root tree)
+          ((whole-tree-p root tree)
            (prolog:vector-solutions bucket function :end (length bucket)))
           ((subtree-smaller-p root (length bucket))
            (prolog:candidate-solutions (subtree-walker root)
@@ -41,13 +48,32 @@ keyword, or NIL for any) under ROOT, a node of TREE, in tree order."
                                            (funcall function node)))
                                     :end (length bucket))))))
 
+(defstruct (subtree-lookup (:constructor make-subtree-lookup (machine top-level path tree root))
+                           (:copier nil))
+  "The subtree a query's goal named last: the query's MACHINE (the prover's
+state of one query), the TOP-LEVEL and PATH terms, the TREE and ROOT found."
+  machine top-level path tree root)
+
+(defvar *last-subtree-lookup* nil
+  "The subtree-lookup of the latest goal that named a subtree.  A query asks
+for the same subtree again and again (task-transporting-action with the
+same top-level name and path for every candidate), so finding it once per
+query is enough; another query never shares the entry.")
+
 (defun subtree-root (top-level path)
   "The task tree that TOP-LEVEL names and its node at PATH (two values), or NIL."
-  (let ((tree (and (bound-p top-level) (find-task-tree top-level))))
-    (when (and tree (bound-p path))
-      (let ((root (task-at-path tree (prolog:term-pattern path))))
-        (when root
-          (values tree root))))))
+  (let ((lookup *last-subtree-lookup*)
+        (machine (prolog:running-query)))
+    (if (and lookup
+             (eq (subtree-lookup-machine lookup) machine)
+             (eq (subtree-lookup-top-level lookup) top-level)
+             (eq (subtree-lookup-path lookup) path))
+        (values (subtree-lookup-tree lookup) (subtree-lookup-root lookup))
+        (let* ((tree (and (bound-p top-level) (find-task-tree top-level)))
+               (root (and tree (bound-p path) (task-at-path tree (prolog:term-pattern path)))))
+          (when root
+            (setf *last-subtree-lookup* (make-subtree-lookup machine top-level path tree root))
+            (values tree root))))))
 
 (defun specific-action (top-level path type task designator)
   "The solutions of (task-specific-action TOP-LEVEL PATH TYPE TASK DESIGNATOR)."

@@ -16,13 +16,18 @@ value of the predicate location-distance-threshold (the thesis' 50 cm).")
 (defun task-designator (node)
   "The designator the task tree node NODE performed, NIL when NODE is no
 perform goal node."
-  (and (exe:perform-node-p node)
+  ;; A node recorded by exe:perform has exe:*perform-form* itself as its
+  ;; form; one loaded from a trace has a copy.
+  (and (or (eq (cpl:task-tree-node-form node) exe:*perform-form*) (exe:perform-node-p node))
        (let ((designator (exe:perform-node-designator node)))
          (and (desig:designator-p designator) designator))))
 
 (defun designator-action-type (designator)
   "The type of DESIGNATOR, a keyword such as :transporting, or NIL."
-  (let ((type (desig:desig-prop-value designator :type)))
+  ;; The designator macros make property keys keywords: look for :type by
+  ;; identity first, which is most of the cost of the reasoning predicates.
+  (let* ((property (assoc :type (desig:properties designator)))
+         (type (if property (second property) (desig:desig-prop-value designator :type))))
     (and type (symbolp type) type)))
 
 (defun task-action-type (node)

@@ -7,9 +7,10 @@
 ;;; by action type, by (type . location description) and by (type . object
 ;;; description), each list in tree order (parents before children, children
 ;;; in order), so that answers come in the same order whether the tree is
-;;; live or loaded from a trace.  It also remembers the paths it was asked
-;;; about, both ways, and, for nodes with many children, the children by
-;;; path part.
+;;; live or loaded from a trace.  It also remembers the paths it handed out,
+;;; both ways (by identity: SXHASH looks only a few conses into a path, so
+;;; that all paths that differ in a `:call n' deep inside would share one
+;;; hash), and, for nodes with many children, the children by call number.
 ;;;
 ;;; A tree's index is made when its top-level plan starts its first run and
 ;;; kept current by an observer of the tree: a node added at the end of the
@@ -36,7 +37,7 @@ holds its last child (NIL when it has none)."
   (by-location (make-hash-table :test 'equal))
   (by-object (make-hash-table :test 'equal))
   (paths (make-hash-table :test 'eq))
-  (nodes-by-path (make-hash-table :test 'equal))
+  (nodes-by-path (make-hash-table :test 'eq))
   (child-tables (make-hash-table :test 'eq))
   (spine '()))
 
@@ -74,9 +75,7 @@ holds its last child (NIL when it has none)."
     (when parent
       (let ((table (gethash parent (task-tree-index-child-tables index))))
         (when table
-          (setf (gethash (cons (cpl:task-tree-node-form node) (cpl:task-tree-node-call-number node))
-                         table)
-                node))))))
+          (add-to-child-table table node))))))
 
 (defun rebuild-task-tree-index (index tree)
   "Fill INDEX anew from TREE."
@@ -161,6 +160,22 @@ stale.  Call it holding no index lock."
           (rebuild-task-tree-index index tree))))
     index))
 
+(defvar *last-index-lookup* nil
+  "The latest query that asked for a tree's index, the tree and the index,
+as a list: the goals of one query ask for the same index again and again.")
+
+(defun query-task-tree-index (tree)
+  "The index of TREE, as TASK-TREE-INDEX gives it, looked up once per query
+when called from a running query's goals."
+  (let ((query (prolog:running-query))
+        (lookup *last-index-lookup*))
+    (if (and query lookup (eq (first lookup) query) (eq (second lookup) tree))
+        (third lookup)
+        (let ((index (task-tree-index tree)))
+          (when query
+            (setf *last-index-lookup* (list query tree index)))
+          index))))
+
 (defun index-bucket (table key)
   "The nodes of KEY in TABLE, a vector (possibly empty)."
   (or (gethash key table) #()))
@@ -168,21 +183,21 @@ stale.  Call it holding no index lock."
 (defun tasks-of-type (tree type)
   "The nodes of TREE that performed an action (or motion) of TYPE, in tree
 order, as a vector the caller must not change."
-  (let ((index (task-tree-index tree)))
+  (let ((index (query-task-tree-index tree)))
     (sb-thread:with-mutex ((task-tree-index-lock index))
       (index-bucket (task-tree-index-by-type index) type))))
 
 (defun tasks-with-location (tree type location-description)
   "The nodes of TREE that performed an action of TYPE with a location of
 LOCATION-DESCRIPTION, in tree order, as a vector the caller must not change."
-  (let ((index (task-tree-index tree)))
+  (let ((index (query-task-tree-index tree)))
     (sb-thread:with-mutex ((task-tree-index-lock index))
       (index-bucket (task-tree-index-by-location index) (cons type location-description)))))
 
 (defun tasks-with-object (tree type object-description)
   "The nodes of TREE that performed an action of TYPE on an object of
 OBJECT-DESCRIPTION, in tree order, as a vector the caller must not change."
-  (let ((index (task-tree-index tree)))
+  (let ((index (query-task-tree-index tree)))
     (sb-thread:with-mutex ((task-tree-index-lock index))
       (index-bucket (task-tree-index-by-object index) (cons type object-description)))))
 
@@ -194,7 +209,7 @@ callers must not change it)."
   (let ((tree (cpl:task-tree-node-root node)))
     (if (null tree)
         (cpl:task-tree-node-path node)
-        (let ((index (task-tree-index tree)))
+        (let ((index (query-task-tree-index tree)))
           (sb-thread:with-mutex ((task-tree-index-lock index))
             (let ((paths (task-tree-index-paths index)))
               (or (gethash node paths)
@@ -202,20 +217,23 @@ callers must not change it)."
                     (setf (gethash path (task-tree-index-nodes-by-path index)) node
                           (gethash node paths) path)))))))))
 
+(defun add-to-child-table (table child)
+  "Enter CHILD into TABLE, its parent's children by call number, each entry
+a list of (form . child)."
+  (push (cons (cpl:task-tree-node-form child) child)
+        (gethash (cpl:task-tree-node-call-number child) table)))
+
 (defun child-by-path-part (index parent path-part)
   "The child of PARENT at PATH-PART, or NIL."
   (multiple-value-bind (form call-number) (cpl:parse-path-part path-part)
     (let ((children (cpl:task-tree-node-children parent)))
       (if (nthcdr +child-table-threshold+ children)
           (let ((table (or (gethash parent (task-tree-index-child-tables index))
-                           (let ((table (make-hash-table :test 'equal)))
+                           (let ((table (make-hash-table :test 'eql)))
                              (dolist (child children)
-                               (setf (gethash (cons (cpl:task-tree-node-form child)
-                                                    (cpl:task-tree-node-call-number child))
-                                              table)
-                                     child))
+                               (add-to-child-table table child))
                              (setf (gethash parent (task-tree-index-child-tables index)) table)))))
-            (values (gethash (cons form call-number) table)))
+            (cdr (assoc form (gethash call-number table) :test #'equal)))
           (find-if (lambda (child)
                      (and (= (cpl:task-tree-node-call-number child) call-number)
                           (equal (cpl:task-tree-node-form child) form)))
@@ -225,14 +243,11 @@ callers must not change it)."
   "The node of TREE at PATH (read from right to left; NIL is the root), or NIL."
   (if (null path)
       tree
-      (let ((index (task-tree-index tree)))
+      (let ((index (query-task-tree-index tree)))
         (sb-thread:with-mutex ((task-tree-index-lock index))
-          (let ((nodes-by-path (task-tree-index-nodes-by-path index)))
-            (or (gethash path nodes-by-path)
-                (let ((node tree))
-                  (dolist (path-part (reverse path))
-                    (setf node (child-by-path-part index node path-part))
-                    (unless node
-                      (return)))
-                  (when node
-                    (setf (gethash path nodes-by-path) node)))))))))
+          (or (gethash path (task-tree-index-nodes-by-path index))
+              (let ((node tree))
+                (dolist (path-part (reverse path) node)
+                  (setf node (child-by-path-part index node path-part))
+                  (unless node
+                    (return nil)))))))))

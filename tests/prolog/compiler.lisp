@@ -79,6 +79,13 @@
   (is (equal '(nil) (solutions '(not (not (== ?x 1)))))
       "a double negation proves without binding ?x"))
 
+(test a-negated-unification-is-a-test-that-binds-nothing
+  (is-false (provable-p '(not (== ?x ?y))))
+  (is-false (provable-p '(not (== (f ?x) (f 1)))))
+  (is (equal '(((?x . 1) (?y . 3))) (solutions '(and (== ?x 1) (not (== ?x 2)) (== ?y 3)))))
+  (is (equal '(5) (values-of '?x '(and (not (== (a ?x) (b ?y))) (== ?x 5)))))
+  (is (equal '(2) (values-of '?x '(and (member ?x (1 2)) (not (== ?x 1)))))))
+
 (test if-then-else-takes-the-first-solution-of-its-condition
   (is (equal '(((?c . red) (?result . found)))
              (solutions '(-> (test-colour ?c) (== ?result found) (== ?result none)))))

@@ -36,6 +36,17 @@
     (is (= 10 *naturals-computed*))
     (is (eql 10 (cut:var-value '?n (cut:lazy-elt naturals 10))))))
 
+(test map-solutions-visits-each-solution-once-in-order
+  (let ((seen '()))
+    (is (= 3 (prolog:map-solutions (lambda (solution) (push (cut:var-value '?x solution) seen))
+                                   '(member ?x (a b c)))))
+    (is (equal '(c b a) seen)))
+  (let ((count 0))
+    (is (= 1 (prolog:do-solutions (solution '(member ?x (1 2 3)) '((?x . 2)))
+               (is (equal '((?x . 2)) solution))
+               (incf count))))
+    (is (= 1 count))))
+
 (test a-query-without-solutions-is-nil-and-a-solution-without-bindings-is-empty
   (is (null (prolog:prolog '(fail))))
   (is (equal '(nil) (solutions '(true)))))
