@@ -13,7 +13,8 @@
 ;;;   (:type <motion type: :going, :moving-tcp, ...>
 ;;;    :index <the run's n-th motion, from 0>
 ;;;    :start-time <projection seconds> :end-time <projection seconds>
-;;;    :succeeded <T, or NIL when the motion failed and moved nothing>
+;;;    :succeeded <T, or NIL when the motion failed: it moved nothing (but
+;;;                a gripper that closed on nothing is closed)>
 ;;;    :failure <the failure's class name, when it failed>
 ;;;    . <the motion's own properties>)
 ;;;
@@ -32,7 +33,13 @@
 ;;;                       :object, :joint, :joint-start, :joint-goal
 ;;; A failed motion has the goal poses it was asked for and no start poses.
 ;;; Times increase with :index; the records of a tree in time order are
-;;; `task-tree-motion-records'.
+;;; `task-tree-motion-records'.  The thesis' metrics read them so:
+;;; navigation distance adds up the planar distances between the poses
+;;; `navigation-poses' lists (the :base-start-pose of the first carried-out
+;;; going motion, then every carried-out one's :base-goal-pose), gripper
+;;; distance the 3D distances between the poses `tool-poses' lists for each
+;;; arm (the same for moving-tcp's :left-/:right- poses); the parking and
+;;; joint motions, whose tool poses are recorded too, are not part of them.
 
 (defstruct (motion-context (:constructor make-motion-context (designator type index start-time)))
   "The motion being performed: its DESIGNATOR, TYPE, INDEX and START-TIME."
@@ -104,7 +111,8 @@ signalled with DESCRIPTION, OBJECT and POSE."
   (getf record :end-time))
 
 (defun motion-record-succeeded-p (record)
-  "True when the motion of RECORD was carried out (a failed one moved nothing)."
+  "True when the motion of RECORD was carried out; a failed one moved nothing,
+but for a gripper that closed on nothing."
   (getf record :succeeded))
 
 (defun motion-record-p (object)

@@ -58,7 +58,7 @@
    #:*projected-robot* #:projected-robot #:def-process-module #:process-module
    #:process-module-p #:process-module-name #:process-module-commands #:find-process-module
    #:process-module-names #:*running-process-modules* #:with-process-modules-running
-   #:matching-process-module #:matching-process-modules
+   #:matching-process-modules
    ;; motion-designators.lisp: the commands
    #:move-base #:move-torso #:move-head #:detect #:move-gripper #:move-tcp #:move-arm-joints
    #:move-environment-joint
