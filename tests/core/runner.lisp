@@ -24,12 +24,24 @@ passes when all of its checks pass; an error in a test fails it."
           count failed into failed-count
           finally (return (values passed failed-count)))))
 
+(defun fail-test-on-serious-condition (condition)
+  "Make CONDITION, a serious condition that is not an error (such as a plan
+failure no plan handled), fail the running test instead of ending the run:
+FiveAM itself catches only errors."
+  (unless (typep condition 'error)
+    (let ((restart (find-restart 'fiveam::ignore)))
+      (when restart
+        (format fiveam:*test-dribble* "~&~s aborted the test: ~a~%"
+                (type-of condition) condition)
+        (invoke-restart restart)))))
+
 (defun run-tests-and-report (&key (suite 'cram-xform) (stream *standard-output*))
   "Run SUITE (by default every test), explain the failures on STREAM and end
 with the line `N passed, N failed'.  Returns true when nothing failed."
   (let* ((fiveam:*on-error* nil)
          (fiveam:*on-failure* nil)
-         (results (fiveam:run suite)))
+         (results (handler-bind ((serious-condition #'fail-test-on-serious-condition))
+                    (fiveam:run suite))))
     (fiveam:explain! results)
     (multiple-value-bind (passed failed) (count-tests results)
       (format stream "~&~d passed, ~d failed~%" passed failed)
