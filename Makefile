@@ -39,7 +39,7 @@ WORKERS ?= 2
 OUT ?= results
 SHARD ?=
 
-.PHONY: all deps build library lisp test run eval bench bench-programs clean
+.PHONY: all deps build native library lisp test run eval bench bench-programs clean
 
 all: build
 
@@ -54,9 +54,16 @@ deps:
 	  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing; \
 	fi
 
-# A second make, so that pkg-config is asked only once the packages are there.
+# A second make, so that pkg-config is asked only once the packages are there;
+# the lock keeps two builds in one checkout from linking the library at once.
 build: deps
-	@$(MAKE) --no-print-directory library lisp
+	@mkdir -p build
+	@flock build/.library.lock $(MAKE) --no-print-directory library
+	@$(MAKE) --no-print-directory lisp
+
+native: deps
+	@mkdir -p build
+	@flock build/.library.lock $(MAKE) --no-print-directory library
 
 library: $(LIBRARY)
 
@@ -70,8 +77,10 @@ build/obj/%.o: bullet-wrapper/src/%.cpp $(WRAPPER_HEADERS)
 lisp: $(LIBRARY)
 	$(SBCL) --load tools/build.lisp
 
-test: build
-	$(SBCL) --load tools/test.lisp
+# tools/test.lisp builds the Lisp side itself, strictly; with LAYER=<layer> it
+# loads and runs that layer's tests only.
+test: native
+	LAYER='$(LAYER)' $(SBCL) --load tools/test.lisp
 
 run: build
 	$(SBCL) --load tools/run.lisp
