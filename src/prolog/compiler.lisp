@@ -44,12 +44,25 @@ REASON (a format control taking ARGUMENTS)."
   "True when TERM is a ?variable other than ?_."
   (and (is-var term) (not (is-unnamed-var term))))
 
+(defun map-source-spine (function term)
+  "Call FUNCTION on each element of the list TERM and on the atom ending it
+when it is dotted, walking the list in a loop (not into a lazy tail ending it)."
+  (loop
+    (funcall function (car term))
+    (let ((rest (cdr term)))
+      (cond ((or (null rest) (lazy-tail-p rest)) (return))
+            ((consp rest) (setf term rest))
+            (t (funcall function rest) (return))))))
+
 (defun pattern-has-variables-p (term)
   "True when the source term TERM contains a ?variable (?_ included)."
   (cond ((is-var term) t)
-        ((consp term) (or (pattern-has-variables-p (car term))
-                          (and (not (lazy-tail-p (cdr term)))
-                               (pattern-has-variables-p (cdr term)))))
+        ((consp term)
+         (map-source-spine (lambda (part)
+                             (when (pattern-has-variables-p part)
+                               (return-from pattern-has-variables-p t)))
+                           term)
+         nil)
         (t nil)))
 
 (defun count-variables (compilation term)
@@ -60,9 +73,7 @@ REASON (a format control taking ARGUMENTS)."
                (incf (cdr entry))
                (push (cons term 1) (compilation-occurrences compilation)))))
         ((consp term)
-         (count-variables compilation (car term))
-         (unless (lazy-tail-p (cdr term))
-           (count-variables compilation (cdr term))))))
+         (map-source-spine (lambda (part) (count-variables compilation part)) term))))
 
 (defun allocate-slot (compilation)
   "A new slot of COMPILATION's frame."
@@ -79,9 +90,8 @@ than once in what is compiled."
                           (< (cdr (assoc term (compilation-occurrences compilation))) 2)))
            (push (cons term (allocate-slot compilation)) (compilation-slots compilation))))
         ((consp term)
-         (assign-variable-slots compilation (car term) every-variable)
-         (unless (lazy-tail-p (cdr term))
-           (assign-variable-slots compilation (cdr term) every-variable)))))
+         (map-source-spine (lambda (part) (assign-variable-slots compilation part every-variable))
+                           term))))
 
 (defun variable-slot (compilation variable)
   "The slot of VARIABLE, or NIL when it is anonymous."
@@ -127,11 +137,27 @@ in the frame."
                  (svref frame slot))
                #'build-fresh-variable)))
         ((and (consp term) (pattern-has-variables-p term))
-         (let ((head (compile-term-builder compilation (car term)))
-               (tail (compile-term-builder compilation (cdr term))))
-           (declare (function head tail))
-           (lambda (machine frame)
-             (cons (funcall head machine frame) (funcall tail machine frame)))))
+         ;; A list builder: the element builders in a vector and one for
+         ;; the list's end, so that building a long list nests no calls.
+         (let ((elements '())
+               (end nil))
+           (map-source-spine (lambda (part) (push part elements)) term)
+           (let ((last-cell (last term)))
+             (unless (or (null (cdr last-cell)) (lazy-tail-p (cdr last-cell)))
+               (setf end (pop elements))))
+           (let ((element-builders (map 'simple-vector
+                                        (lambda (element) (compile-term-builder compilation element))
+                                        (reverse elements)))
+                 (end-builder (if end
+                                  (compile-term-builder compilation end)
+                                  (constant-builder (cdr (last term))))))
+             (declare (function end-builder))
+             (lambda (machine frame)
+               (let ((list (funcall end-builder machine frame)))
+                 (loop for index from (1- (length element-builders)) downto 0
+                       do (push (funcall (the function (svref element-builders index)) machine frame)
+                                list))
+                 list)))))
         (t (constant-builder term))))
 
 (defun compile-head-argument (compilation pattern)

@@ -21,18 +21,22 @@
 
 (defun unify-patterns (lhs rhs bindings)
   "Unify LHS and RHS under BINDINGS: the extended bindings and T, or NIL and NIL."
-  (cond ((or (is-unnamed-var lhs) (is-unnamed-var rhs)) (values bindings t))
-        ((eq lhs rhs) (values bindings t))
-        ((is-var lhs) (unify-variable lhs rhs bindings))
-        ((is-var rhs) (unify-variable rhs lhs bindings))
-        ((and (consp lhs) (consp rhs))
-         (multiple-value-bind (bindings matched) (unify-patterns (car lhs) (car rhs) bindings)
-           (if matched
-               (unify-patterns (lazy-cdr lhs) (lazy-cdr rhs) bindings)
-               (values nil nil))))
-        ((or (consp lhs) (consp rhs)) (values nil nil))
-        ((equal lhs rhs) (values bindings t))
-        (t (values nil nil))))
+  ;; Lists are walked element by element in a loop, elements recursively.
+  (loop
+    (cond ((or (is-unnamed-var lhs) (is-unnamed-var rhs)) (return (values bindings t)))
+          ((eq lhs rhs) (return (values bindings t)))
+          ((is-var lhs) (return (unify-variable lhs rhs bindings)))
+          ((is-var rhs) (return (unify-variable rhs lhs bindings)))
+          ((and (consp lhs) (consp rhs))
+           (multiple-value-bind (new-bindings matched) (unify-patterns (car lhs) (car rhs) bindings)
+             (unless matched
+               (return (values nil nil)))
+             (setf bindings new-bindings
+                   lhs (lazy-cdr lhs)
+                   rhs (lazy-cdr rhs))))
+          ((or (consp lhs) (consp rhs)) (return (values nil nil)))
+          ((equal lhs rhs) (return (values bindings t)))
+          (t (return (values nil nil))))))
 
 (defun unify (lhs rhs &optional bindings)
   "Unify the patterns LHS and RHS under the binding set BINDINGS.  Two values:

@@ -19,6 +19,32 @@
   "True when OBJECT is the unnamed variable ?_ (of any package)."
   (and (symbolp object) (string= (symbol-name object) "?_")))
 
+(defun map-pattern-spine (function pattern)
+  "PATTERN, a cons, with FUNCTION applied to each element of its list spine
+and to the atom ending it (not to a lazy tail ending it, which is kept).
+Walks the spine iteratively, so that long lists do not nest calls; shares
+PATTERN when nothing changes."
+  (let ((new-elements '())
+        (changed nil)
+        (cell pattern))
+    (loop
+      (let ((element (car cell)))
+        (let ((new-element (funcall function element)))
+          (unless (eq new-element element)
+            (setf changed t))
+          (push new-element new-elements)))
+      (let ((rest (cdr cell)))
+        (if (and (consp rest) (not (lazy-tail-p rest)))
+            (setf cell rest)
+            (let ((new-rest (if (or (null rest) (lazy-tail-p rest)) rest (funcall function rest))))
+              (unless (eq new-rest rest)
+                (setf changed t))
+              (return (if changed
+                          (let ((result new-rest))
+                            (dolist (element new-elements result)
+                              (setf result (cons element result))))
+                          pattern))))))))
+
 (defun resolve-pattern (pattern bindings resolving)
   "PATTERN with its variables replaced by their values in BINDINGS; RESOLVING
 lists the variables whose values are being resolved, so that a cycle of
@@ -29,15 +55,7 @@ bindings leaves the variable in place instead of looping."
                (resolve-pattern (cdr binding) bindings (cons pattern resolving))
                pattern)))
         ((consp pattern)
-         (let* ((head (car pattern))
-                (tail (cdr pattern))
-                (new-head (resolve-pattern head bindings resolving))
-                (new-tail (if (lazy-tail-p tail)
-                              tail
-                              (resolve-pattern tail bindings resolving))))
-           (if (and (eq new-head head) (eq new-tail tail))
-               pattern
-               (cons new-head new-tail))))
+         (map-pattern-spine (lambda (part) (resolve-pattern part bindings resolving)) pattern))
         (t pattern)))
 
 (defun substitute-vars (pattern bindings)
@@ -68,11 +86,11 @@ EQUAL to VALUE.  Binding ?_ changes nothing."
   "The variables in PATTERN, each once, in the order they first occur."
   (let ((variables '()))
     (labels ((walk (pattern)
-               (cond ((is-var pattern) (pushnew pattern variables))
-                     ((consp pattern)
-                      (walk (car pattern))
-                      (unless (lazy-tail-p (cdr pattern))
-                        (walk (cdr pattern)))))))
+               (loop while (consp pattern)
+                     do (walk (car pattern))
+                        (setf pattern (if (lazy-tail-p (cdr pattern)) nil (cdr pattern))))
+               (when (is-var pattern)
+                 (pushnew pattern variables))))
       (walk pattern))
     (nreverse variables)))
 

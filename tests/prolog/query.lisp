@@ -71,6 +71,17 @@
                          `((?path . ,path))))
     (is (equal (list path) (values-of '?copy '(lisp-fun copy-tree ?path ?copy) `((?path . ,path)))))))
 
+(test terms-with-long-lists-go-in-and-out-without-deep-recursion
+  (let* ((long (loop for index below 200000 collect index))
+         (with-variable (append long '(?end))))
+    (is (equal long (first (values-of '?copy '(== ?copy ?list) `((?list . ,long))))))
+    (is (equal '(200000) (values-of '?length '(lisp-fun length ?list ?length) `((?list . ,long)))))
+    (let ((value (first (values-of '?list `(== ?list ,with-variable)))))
+      (is (= 200001 (length value)))
+      (is (eq '?end (car (last value)))))
+    (is (equal '(done) (values-of '?end `(and (== ?list ,with-variable) (== ?list ,(append long '(done)))))))
+    (is-true (prolog:unify-p with-variable (append long '(x))))))
+
 (test a-query-that-does-not-parse-signals-a-syntax-error-naming-it
   (handler-case (progn (prolog:prolog '(and (test-natural ?n) "a string")) (fail "no condition"))
     (prolog:prolog-syntax-error (condition)

@@ -32,6 +32,11 @@
     (is (eq (fourth pattern) (fourth (cut:substitute-vars pattern bindings))))
     (is (eq pattern (cut:substitute-vars pattern '((?unused . 1)))))))
 
+(test substitute-vars-walks-long-lists-without-deep-recursion
+  (let ((long (append (loop for index below 200000 collect index) '(?x))))
+    (is (eq 'end (car (last (cut:substitute-vars long '((?x . end)))))))
+    (is (equal '(?x) (cut:vars-in long)))))
+
 (test substitute-vars-leaves-lazy-tails-unforced
   (let* ((forced nil)
          (lazy (cut:lazy-cons '?x (progn (setf forced t) nil))))
