@@ -33,7 +33,7 @@ occurrences, SEEN lists the head variables already matched."
   (occurrences '())
   (seen '()))
 
-(defun prolog-syntax-error (compilation form reason &rest arguments)
+(defun signal-syntax-error (compilation form reason &rest arguments)
   "Signal that FORM, in what COMPILATION compiles, does not parse, because of
 REASON (a format control taking ARGUMENTS)."
   (error 'prolog-syntax-error :form form
@@ -244,7 +244,7 @@ of) arguments takes, in words."
   "Signal a syntax error unless GOAL has between MINIMUM and MAXIMUM arguments."
   (let ((arity (length (rest goal))))
     (unless (and (<= minimum arity) (or (null maximum) (<= arity maximum)))
-      (prolog-syntax-error compilation goal "~(~a~) takes ~a argument~p, not ~d"
+      (signal-syntax-error compilation goal "~(~a~) takes ~a argument~p, not ~d"
                            (first goal) (arity-description minimum maximum)
                            (or maximum 2) arity))))
 
@@ -257,9 +257,9 @@ of) arguments takes, in words."
           ((is-var goal) (compile-goal compilation (list 'call goal) next cut))
           ((and goal (symbolp goal)) (compile-goal compilation (list goal) next cut))
           ((not (and (consp goal) (alexandria:proper-list-p goal)))
-           (prolog-syntax-error compilation goal "a goal must be a list (functor argument ...)"))
+           (signal-syntax-error compilation goal "a goal must be a list (functor argument ...)"))
           ((not (and (car goal) (symbolp (car goal)) (not (is-var (car goal)))))
-           (prolog-syntax-error compilation goal "the functor of a goal must be a symbol"))
+           (signal-syntax-error compilation goal "the functor of a goal must be a symbol"))
           (t
            (let ((construct (gethash (symbol-name (car goal)) *control-constructs*)))
              (if construct
@@ -627,13 +627,13 @@ slots from HEAD-SLOT-COUNT on, named by the vector VARIABLE-NAMES."
   "Compile the clause (<- HEAD . BODY) of the fact group GROUP."
   (let ((compilation (make-compilation (list* '<- head body) :clause)))
     (unless (and (consp head) (car head) (symbolp (car head)) (not (is-var (car head))))
-      (prolog-syntax-error compilation head "a clause head must be a list (functor argument ...)"))
+      (signal-syntax-error compilation head "a clause head must be a list (functor argument ...)"))
     (unless (alexandria:proper-list-p body)
-      (prolog-syntax-error compilation body "a clause body must be a list of goals"))
+      (signal-syntax-error compilation body "a clause body must be a list of goals"))
     (let* ((arguments (loop for tail on (rest head) while (consp tail) collect (car tail)))
            (rest (cdr (last head))))
       (when (and rest (not (is-var rest)))
-        (prolog-syntax-error compilation head "a dotted clause head must end in a variable"))
+        (signal-syntax-error compilation head "a dotted clause head must end in a variable"))
       (count-variables compilation head)
       (count-variables compilation body)
       (assign-variable-slots compilation head nil)

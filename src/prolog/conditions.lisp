@@ -93,3 +93,24 @@ function to apply) and it is not."))
                      (query-aborted-query condition))))
   (:documentation "More solutions are asked of a query after an error escaped
 from computing one of them."))
+
+(setf (documentation 'prolog-error-form 'function)
+      "The malformed term, goal or clause part a prolog-syntax-error is about."
+      (documentation 'prolog-error-context 'function)
+      "The query or clause the malformed form of a prolog-syntax-error is part of."
+      (documentation 'prolog-error-reason 'function)
+      "Why the form of a prolog-syntax-error does not parse, a string."
+      (documentation 'undefined-predicate-name 'function)
+      "The name (a string) of the predicate an undefined-predicate error is about."
+      (documentation 'undefined-predicate-arity 'function)
+      "The number of arguments the undefined predicate was called with."
+      (documentation 'predicate-arity-error-name 'function)
+      "The name (a string) of the predicate a predicate-arity-error is about."
+      (documentation 'predicate-arity-error-arity 'function)
+      "The number of arguments the predicate was called with."
+      (documentation 'fact-group-conflict-functor 'function)
+      "The functor a fact-group-conflict is about."
+      (documentation 'fact-group-conflict-group 'function)
+      "What tried to define the functor: a fact group's name, or a description."
+      (documentation 'fact-group-conflict-owners 'function)
+      "What already defines the functor: fact group names, or a description.")

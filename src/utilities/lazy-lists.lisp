@@ -17,6 +17,12 @@
 arguments, returns that rest (NIL or a lazy list)."
   (generator (error "A lazy tail needs a generator.") :type function :read-only t))
 
+(setf (documentation 'make-lazy-tail 'function)
+      "A lazy tail whose rest of the list is computed by GENERATOR, a function
+of no arguments, when it is first asked for."
+      (documentation 'lazy-tail-p 'function)
+      "True when OBJECT is a lazy tail, the unforced rest of a lazy list.")
+
 (defmacro lazy-cons (element tail-form)
   "A lazy list whose first element is ELEMENT, evaluated now, and whose rest
 is the value of TAIL-FORM, evaluated only when the rest is first asked for."
@@ -97,6 +103,20 @@ form with the parameters VARIABLES and the BODY."
                            `(return-from ,',generator nil))))
             ,@body))
        nil)))
+
+(macrolet ((define-generator-form (name lambda-list documentation)
+             `(defmacro ,name ,lambda-list
+                ,documentation
+                (declare (ignore ,@(remove '&rest (remove '&optional lambda-list))))
+                `(error "~s is used outside the body of a lazy-list." ',',name))))
+  (define-generator-form cont (value &rest parameters)
+    "Inside LAZY-LIST: VALUE is the next element; the body runs again with
+PARAMETERS when the element after it is asked for.")
+  (define-generator-form next (&rest parameters)
+    "Inside LAZY-LIST: produce no element and run the body again at once with
+PARAMETERS.")
+  (define-generator-form finish (&optional value)
+    "Inside LAZY-LIST: end the list, VALUE (when given) being its last element."))
 
 (defmacro lazy-list ((&rest parameters) &body body)
   "A lazy list computed by BODY, CRAM's generator form.  PARAMETERS are like

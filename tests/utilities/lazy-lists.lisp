@@ -40,6 +40,10 @@ how many elements have been computed."
                              (if (< i 3) (cut:cont i (1+ i)) (cut:finish :last))))))
   (is (null (cut:lazy-list () (cut:finish)))))
 
+(test the-generator-forms-are-errors-outside-a-lazy-list
+  (signals error (eval '(cut:cont 1)))
+  (signals error (eval '(cut:finish))))
+
 (test force-ll-turns-a-lazy-list-into-an-ordinary-list
   (let ((list (cut:lazy-list ((i 0)) (when (< i 3) (cut:cont i (1+ i))))))
     (is (cut:lazy-tail-p (cdr list)))
