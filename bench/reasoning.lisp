@@ -127,6 +127,14 @@ motions, then FINAL-MOTION."
     (task-transporting-action ?top-level ?path ?second ?_)
     (not (== ?first ?second)))
 
+  ;; The same pairs with the goals in the thesis' order (section 3.1.4): both
+  ;; transports enumerated, then their locations compared, every pair.
+  (prolog:<- (bench-same-location-transports-thesis-order ?top-level ?path ?first ?second)
+    (task-transporting-action ?top-level ?path ?second ?_)
+    (task-transporting-action ?top-level ?path ?first ?_)
+    (not (== ?first ?second))
+    (task-location-description-equal ?first ?second))
+
   ;; The thesis' both-hands applicability predicate (section 3.1.4), with the
   ;; top-level name and path as arguments instead of the transformation
   ;; framework's top-level-name and top-level-path, its goals ordered so that
@@ -336,6 +344,11 @@ peak heap while enumerating all solutions."
                              best (swi-figure swi "pairs" 1) "s")
           (figure "  our first run, SWI-Prolog's first run (s)"
                   (format nil "~,3f, ~@[~,3f~]" first (swi-figure swi "pairs" 2)) ""))
+        (when (<= transports 1000)
+          (multiple-value-bind (count seconds)
+              (count-solutions '(bench-same-location-transports-thesis-order
+                                 synthetic-pick-and-place ?path ?a ?b))
+            (figure (format nil "  the same ~:d, goals in the thesis' order (s)" count) seconds "s")))
         (figure "  the same, walking the lazy list of prolog (s)"
                 (nth-value 1 (count-lazy-solutions
                               '(bench-same-location-transports synthetic-pick-and-place ?path ?a ?b)))

@@ -26,6 +26,29 @@
   "From how many children on a node's children are found by path part through
 a hash table rather than by walking its children list.")
 
+(defun description-equal (description other)
+  "True when the keys DESCRIPTION and OTHER, (type . description), are EQUAL."
+  (equal description other))
+
+(defun description-hash (description)
+  "A hash of the key DESCRIPTION, (type . description), from all its atoms:
+SXHASH looks only a few conses deep, where keys that differ only in a
+location's name all hash alike."
+  (let ((hash 0))
+    (declare (type (unsigned-byte 62) hash))
+    (labels ((mix (value)
+               (setf hash (logand (+ (* hash 31) value) (1- (ash 1 62)))))
+             (walk (part)
+               (loop while (consp part)
+                     do (walk (car part))
+                        (setf part (cdr part)))
+               (when part
+                 (mix (sxhash part)))))
+      (walk description))
+    hash))
+
+(sb-ext:define-hash-table-test description-equal description-hash)
+
 (defstruct (task-tree-index (:constructor make-task-tree-index ()) (:copier nil))
   "The index of one task tree (see the file's comment).  VALID is false when
 it must be rebuilt; SPINE lists (node . cell) from the last node in tree
@@ -34,8 +57,8 @@ holds its last child (NIL when it has none)."
   (lock (sb-thread:make-mutex :name "task tree index"))
   (valid nil)
   (by-type (make-hash-table :test 'eq))
-  (by-location (make-hash-table :test 'equal))
-  (by-object (make-hash-table :test 'equal))
+  (by-location (make-hash-table :test 'description-equal))
+  (by-object (make-hash-table :test 'description-equal))
   (paths (make-hash-table :test 'eq))
   (nodes-by-path (make-hash-table :test 'eq))
   (child-tables (make-hash-table :test 'eq))
