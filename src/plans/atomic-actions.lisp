@@ -5,6 +5,11 @@
 (defparameter *navigation-retries* 10
   "How many other base poses navigating tries when the robot cannot stand at one.")
 
+(defparameter *back-off-offsets*
+  '((-0.25d0 0d0) (-0.2d0 0.2d0) (-0.2d0 -0.2d0) (0d0 0.25d0) (0d0 -0.25d0))
+  "Where the base may move, as (x y) in its own frame (m), when the arms
+cannot park where it stands: back, back and to either side, to either side.")
+
 (defparameter *detection-retries* 1
   "How many more times detecting looks when perception saw nothing: perception
 may miss an object it sees (cram-xform.robot's miss probability).")
@@ -77,3 +82,30 @@ with manipulation-goal-not-reached only when neither can."
                    (return parked))))))
         (park arms)
         arms))))
+
+(defun back-off-pose (start offset)
+  "The base goal in the map OFFSET (a list x y, m, in the frame of the base
+pose START) away from START."
+  (pose-in-map (cl-tf:transform-pose (cl-tf:pose->transform start)
+                                     (cl-tf:make-pose (cl-tf:make-3d-vector (first offset) (second offset) 0)
+                                                      (cl-tf:make-identity-rotation)))))
+
+(defun park-arms-backing-off (&optional ?arms)
+  "Park ?ARMS (NIL: both) as the plans do after picking up or putting down.
+When an object in a gripper would collide parked where the robot stands (a
+box lifted off a fridge shelf, a hand near a wall), move the base to one of
+`*back-off-offsets*' from where it stood after the other and park there;
+when none helps, move on with the arms as they are (navigating checks the
+robot where it goes).  Returns the arms parked, or NIL."
+  (let* ((start (btr:pose (plan-robot)))
+         (goals (mapcar (lambda (offset) (back-off-pose start offset)) *back-off-offsets*)))
+    (cpl:with-failure-handling
+        (((or common-fail:manipulation-goal-not-reached common-fail:navigation-failure) ()
+          (loop while goals
+                do (let ((?back (pop goals)))
+                     (handler-case
+                         (progn (exe:perform (desig:a motion (type going) (pose ?back)))
+                                (cpl:retry))
+                       (common-fail:navigation-failure () nil))))
+          (return nil)))
+      (exe:perform (desig:an action (type parking-arms) (arms ?arms))))))

@@ -19,6 +19,11 @@
   "How many other base poses accessing or closing a container tries when the
 robot cannot stand at one or would collide with the moving door or drawer.")
 
+(defparameter *handle-approach-distance* 0.1d0
+  "How far (m) in front of a container's handle, out along the handle link's
+-x (which points out of the kitchen's doors and drawers), the point is that
+the robot's arm must reach to move the container.")
+
 (defparameter *container-types*
   '((:fridge :link "iai_fridge_door" :handle-link "iai_fridge_door_handle")
     (:drawer))
@@ -88,17 +93,26 @@ the joint positions OPEN-POSITION and CLOSED-POSITION."
   "True when CONTAINER's joint is away from its closed position."
   (> (abs (- (container-position container) (container-closed-position container))) 1d-3))
 
+(defun handle-approach-pose (container)
+  "The pose in the map `*handle-approach-distance*' in front of CONTAINER's
+handle, where the robot's hand goes to move it."
+  (let ((handle (btr:link-pose (btr:find-object (container-environment container))
+                               (container-handle-link container))))
+    (pose-in-map (cl-tf:transform-pose (cl-tf:pose->transform handle)
+                                       (cl-tf:make-pose (cl-tf:make-3d-vector
+                                                         (- *handle-approach-distance*) 0 0)
+                                                        (cl-tf:make-identity-rotation))))))
+
 (defun move-container (?container position failure-type)
-  "Navigate to a base pose near the container ?CONTAINER (a designator)'s
-handle and move its joint to POSITION; when the robot cannot stand at a
+  "Navigate to a base pose from which an arm reaches in front of the
+container ?CONTAINER (a designator)'s handle and move its joint to POSITION; when the robot cannot stand at a
 base pose or would collide there with the moving part, try the next one, up
 to `*container-retries*' times; then fail with FAILURE-TYPE."
   (let* ((container (find-container ?container))
          (?environment (container-environment container))
          (?joint (container-joint container))
          (?position position)
-         (?handle-pose (pose-in-map (btr:link-pose (btr:find-object ?environment)
-                                                   (container-handle-link container))))
+         (?handle-pose (handle-approach-pose container))
          (?reach-location (desig:a location (reachable-for pr2)
                                    (location (desig:a location (pose ?handle-pose))))))
     (cpl:with-retry-counters ((base-pose-retries *container-retries*))

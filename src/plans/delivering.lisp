@@ -19,11 +19,15 @@ when no base pose reaches the target at all) the target's next solution, up
 to `*target-retries*' times; then fail with
 object-undeliverable.  Fails with object-undeliverable at once when no
 gripper holds the object, and with object-unstable when it does not stand
-still where it was put.  Returns ?OBJECT."
+still where it was put.  Arms left unparked are parked first.  Returns ?OBJECT."
   (let ((?arm (or ?arm (object-arm ?object)
                   (cpl:fail 'common-fail:object-undeliverable
                             :object ?object
                             :description (format nil "No gripper holds ~a, so it cannot be delivered" ?object)))))
+    ;; An arm left unparked after fetching (no room to park it there) may
+    ;; park here, before the robot looks for a place to stand.
+    (unless (arms-parked-p)
+      (park-arms-backing-off))
     (flet ((reach-location (?target-location)
              (desig:a location (reachable-for pr2) (location ?target-location)
                       (object ?object) (arm ?arm))))
@@ -58,5 +62,5 @@ still where it was put.  Returns ?OBJECT."
             (exe:perform (desig:an action (type navigating) (location ?reach-location)))
             (exe:perform (desig:an action (type placing)
                                    (object ?object) (target ?target) (arm ?arm)))))))
-    (exe:perform (desig:an action (type parking-arms)))
+    (park-arms-backing-off)
     ?object))

@@ -62,5 +62,5 @@ does.  Returns ?OBJECT, now resolved and held."
               (unreachable-here ?found object arms))
             (exe:perform (desig:an action (type picking-up)
                                    (object ?found) (arm ?chosen-arm) (grasp ?chosen-grasp)))))))
-    (exe:perform (desig:an action (type parking-arms)))
+    (park-arms-backing-off)
     ?object))

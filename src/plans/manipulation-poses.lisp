@@ -50,18 +50,31 @@ ALLOWED-COLLISIONS, the torso searched for the first and kept for the others."
         (setf seed (remove cram-xform.robot:*torso-joint* solution :key #'car :test #'string=)
               torso (cdr (assoc cram-xform.robot:*torso-joint* solution :test #'string=)))))))
 
+(defparameter *pre-grasp-opening-margin* 0.02d0
+  "How much wider (m) than the object held by the grasp the gripper opens before grasping.")
+
+(defun pre-grasp-opening (type grasp)
+  "The gripper opening for grasping an object of TYPE by GRASP: the holding
+opening plus `*pre-grasp-opening-margin*', at most fully open."
+  (min cram-xform.robot:*gripper-open-position*
+       (+ (cram-xform.robot:grasp-gripper-opening type grasp) *pre-grasp-opening-margin*)))
+
 (defun feasible-grasp (robot object arms &optional grasps)
   "The first of ARMS and of GRASPS (by default the grasps of OBJECT's type)
-with which ROBOT, standing where it stands, reaches OBJECT (a world item)
-through the pre-grasp, grasp and lift poses free of collisions, as two values
+with which ROBOT, standing where it stands, its gripper opened for the
+grasp, reaches OBJECT (a world item) through the pre-grasp, grasp and lift
+poses free of collisions, as two values
 (arm grasp); NIL when none does."
   (let* ((type (btr:item-type object))
          (grasps (or grasps (cram-xform.robot:object-type-grasps type)))
          (pose (btr:pose object)))
     (dolist (arm arms (values nil nil))
       (dolist (grasp grasps)
-        (when (cram-xform.robot:grasp-configurations robot arm type grasp pose
-                                                     :object object :torso :search)
+        (when (cram-xform.robot:with-joint-states
+                  (robot (list (cons (cram-xform.robot:gripper-joint arm)
+                                     (pre-grasp-opening type grasp))))
+                (cram-xform.robot:grasp-configurations robot arm type grasp pose
+                                                       :object object :torso :search))
           (return-from feasible-grasp (values arm grasp)))))))
 
 (defun turned-half-round (pose)
@@ -81,3 +94,25 @@ first that ARM reaches free of collisions; NIL when neither is."
       (let ((tool-poses (placing-tool-poses candidate offset)))
         (when (reachable-sequence-p robot arm tool-poses allowed)
           (return (values (pose-in-map candidate) tool-poses)))))))
+
+(defparameter *lift-heights* '(0.1d0 0.06d0 0.03d0)
+  "The heights (m) picking-up tries to lift a grasped object by, highest first.")
+
+(defun clear-lift-pose (robot arm grasp-pose object)
+  "The tool pose in the map that lifts OBJECT, held in ROBOT's ARM gripper at
+GRASP-POSE, by the highest of `*lift-heights*' at which ARM reaches free of
+collisions and OBJECT touches nothing but the robot (under a fridge shelf
+there is little room above a tall box); the lowest when none is."
+  (let ((allowed (cram-xform.robot:gripper-allowed-collisions arm object)))
+    (pose-in-map
+     (cram-xform.robot:lifted
+      grasp-pose
+      (or (find-if (lambda (height)
+                     (let ((solution (cram-xform.robot:reachable-p
+                                      robot arm (cram-xform.robot:lifted grasp-pose height)
+                                      :allowed-collisions allowed)))
+                       (and solution
+                            (cram-xform.robot:with-joint-states (robot solution)
+                              (null (cram-xform.robot:robot-world-collisions robot))))))
+                   *lift-heights*)
+          (car (last *lift-heights*)))))))

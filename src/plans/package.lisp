@@ -7,17 +7,18 @@
   (:export
    ;; robot-knowledge.lisp
    #:*arm-preference* #:plan-robot #:held-object #:free-arms #:object-world-object
-   #:object-arm #:next-location-solution
+   #:object-arm #:arms-parked-p #:next-location-solution
    ;; time-accounting.lisp
    #:*accounted-functions* #:time-accounts #:make-time-accounts #:with-time-accounting
    #:time-account-seconds #:time-account-calls
    ;; atomic-actions.lisp
-   #:*navigation-retries* #:*detection-retries*
-   #:navigate #:look #:detect #:park-arms
+   #:*navigation-retries* #:*detection-retries* #:*back-off-offsets*
+   #:navigate #:look #:detect #:park-arms #:park-arms-backing-off
    ;; searching.lisp
    #:*search-retries* #:search-for-object
    ;; manipulation-poses.lisp
-   #:pose-in-map #:held-object-offset #:placing-tool-poses #:feasible-grasp
+   #:pose-in-map #:held-object-offset #:placing-tool-poses #:*pre-grasp-opening-margin*
+   #:pre-grasp-opening #:feasible-grasp #:*lift-heights* #:clear-lift-pose
    #:feasible-placement
    ;; picking-up.lisp, placing.lisp
    #:pick-up #:*placement-check-seconds* #:place
@@ -25,7 +26,7 @@
    #:*fetch-retries* #:*delivery-retries* #:*target-retries*
    #:fetch #:deliver #:transport
    ;; containers.lisp
-   #:*container-retries* #:*container-types* #:container #:container-p #:find-container
+   #:*container-retries* #:*handle-approach-distance* #:*container-types* #:container #:container-p #:find-container
    #:container-environment #:container-link #:container-joint #:container-handle-link
    #:container-open-position #:container-closed-position #:container-open-p
    #:access-container #:close-container #:transport-from-container

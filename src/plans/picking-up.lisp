@@ -25,22 +25,37 @@ nothing yet."
   (let ((data (desig:reference ?object)))
     (values (desig:object-type data) (desig:object-pose data))))
 
+;;; The opening-gripper motion opens the gripper fully, and a full opening makes
+;;; the lower finger of the tray's rim grasp hit the counter under the tray.
+;;; Until the grippers process module can open a gripper to a given width,
+;;; picking-up narrows the opened gripper by setting its finger joint in the
+;;; world, as part of the opening.
+
+(defun narrow-gripper-opening (arm type grasp)
+  "Narrow ARM's opened gripper to the pre-grasp opening of TYPE's GRASP."
+  (cram-xform.robot:set-gripper-opening (plan-robot) arm (pre-grasp-opening type grasp)))
+
 (defun pick-up (?object ?arm ?grasp)
   "Pick up the object ?OBJECT (a resolved object designator) with ?ARM by the
-grasp ?GRASP (a grasp name of its type): open the gripper, move the tool to
+grasp ?GRASP (a grasp name of its type): open the gripper (as wide as the
+grasp needs, see `pre-grasp-opening'), move the tool to
 the pre-grasp pose, to the grasp pose, grip (which attaches the object to the
-gripper) and lift.  When gripping closes on nothing, the gripper opens again
+gripper) and lift (as high as the room above allows, see `clear-lift-pose').  When gripping closes on nothing, the gripper opens again
 and gripping-failed goes up; an arm that cannot reach a pose fails with the
 arm's ik-failure, for the caller to try another grasp or base pose.  Returns
 ?OBJECT."
   (multiple-value-bind (type pose) (object-type-and-pose ?object)
-    (destructuring-bind (pre-grasp grasp lift) (cram-xform.robot:grasp-poses type ?grasp pose)
+    (destructuring-bind (pre-grasp grasp &rest lift) (cram-xform.robot:grasp-poses type ?grasp pose)
+      (declare (ignore lift))
       (exe:perform (desig:a motion (type opening-gripper) (gripper ?arm)))
+      (narrow-gripper-opening ?arm type ?grasp)
       (exe:perform (arm-tcp-motion ?arm (pose-in-map pre-grasp)))
       (exe:perform (arm-tcp-motion ?arm (pose-in-map grasp) ?object))
       (cpl:with-failure-handling
           ((common-fail:gripping-failed ()
              (exe:perform (desig:a motion (type opening-gripper) (gripper ?arm)))))
         (exe:perform (desig:a motion (type gripping) (gripper ?arm) (object ?object))))
-      (exe:perform (arm-tcp-motion ?arm (pose-in-map lift) ?object))
+      (exe:perform (arm-tcp-motion ?arm (clear-lift-pose (plan-robot) ?arm grasp
+                                                         (object-world-object ?object))
+                                   ?object))
       ?object)))

@@ -1,4 +1,4 @@
-;;;; The placing plan: reach above the place, put the object there, open the gripper (detaching it), retract, and check that it stands still.
+;;;; The placing plan: reach above the place, put the object there, open the gripper (detaching it), retract, close the empty gripper, and check that the object stands still.
 
 (in-package #:cram-xform.plans)
 
@@ -31,7 +31,9 @@ on their own; returns them."
   "Put the object ?OBJECT (an object designator) held in ?ARM's gripper (by
 default the gripper holding it) down at the location designator ?TARGET:
 reach above the place, move the object there, open the gripper (which lets
-go of it), retract and check that it and what it carried stand still, failing
+go of it), retract, close the empty gripper (the robot moves on with its
+grippers closed, as it starts) and check that the object and what it carried
+stand still, failing
 with object-unstable otherwise.  Fails with ik-failure when the arm cannot
 put it down from where the robot stands, for the caller to try another base
 pose.  Returns ?OBJECT, resolved to the pose it was put at."
@@ -62,6 +64,7 @@ pose.  Returns ?OBJECT, resolved to the pose it was put at."
                  (return)))
             (exe:perform (desig:a motion (type opening-gripper) (gripper ?arm))))
           (exe:perform (arm-tcp-motion ?arm retract ?object))
+          (exe:perform (desig:a motion (type closing-gripper) (gripper ?arm)))
           (let ((carried (release-carried-objects object)))
             (when unstable
               (unstable-failure ?object (common-fail:error-description unstable)))

@@ -39,6 +39,14 @@ perception or a plan has resolved it), or NIL."
     (and object
          (find-if (lambda (arm) (eq object (held-object arm robot))) *arm-preference*))))
 
+(defun arms-parked-p (&optional (robot (plan-robot)))
+  "True when both of ROBOT's arms stand in the parked pose."
+  (every (lambda (arm)
+           (every (lambda (entry)
+                    (< (abs (- (btr:joint-state robot (car entry)) (cdr entry))) 1d-3))
+                  (cram-xform.robot:parked-arm-positions arm)))
+         cram-xform.robot:*arms*))
+
 (defun next-location-solution (designator)
   "The designator of the next solution of the location DESIGNATOR, or NIL
 when it has none (its solutions ran out, or it cannot be resolved)."

@@ -16,7 +16,7 @@ the object's designator, resolved to what perception saw."
   (cpl:with-retry-counters ((attempts *search-retries*))
     (cpl:with-failure-handling
         (((or common-fail:object-not-found common-fail:navigation-failure
-              common-fail:looking-failure)
+              common-fail:looking-failure common-fail:designator-error)
           (failure)
            (cpl:do-retry attempts
              (let ((next (next-location-solution ?search-location)))
