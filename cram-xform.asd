@@ -235,10 +235,17 @@ extensions, pp-plans)."
   :around-compile cram-xform-strict-compilation
   :depends-on ("alexandria" "cram-xform/utilities" "cram-xform/transforms"
                "cram-xform/language" "cram-xform/prolog" "cram-xform/designators"
-               "cram-xform/reasoning" "cram-xform/plans")
+               "cram-xform/reasoning" "cram-xform/plans" "sb-introspect")
   :pathname "src/transformation/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "conditions")
+               (:file "rule-registry")
+               (:file "top-level-plan")
+               (:file "rule-applications")
+               (:file "transformation-predicates")
+               (:file "apply-rules")
+               (:file "transformation-pictures")))
 
 (defsystem "cram-xform/evaluation"
   :description "Metrics, statistics, the batch runner, its store and its reports."
@@ -270,10 +277,18 @@ extensions, pp-plans)."
 (defsystem "cram-xform/scenarios"
   :description "The thesis' scenarios 1 to 3 and the experiments built on them."
   :around-compile cram-xform-strict-compilation
-  :depends-on ("cram-xform/plans" "cram-xform/transformation")
+  :depends-on ("alexandria" "cram-xform/transforms" "cram-xform/world" "cram-xform/language"
+               "cram-xform/designators" "cram-xform/robot" "cram-xform/plans"
+               "cram-xform/transformation")
   :pathname "scenarios/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "scenario")
+               (:file "scenario-world")
+               (:file "goal-check")
+               (:file "pictures")
+               (:file "scenario-run")
+               (:file "thesis-scenarios")))
 
 (defsystem "cram-xform"
   :description "Plan transformation for everyday robot manipulation: a PR2 in a

@@ -6,7 +6,8 @@
   "How many other base poses navigating tries when the robot cannot stand at one.")
 
 (defparameter *back-off-offsets*
-  '((-0.25d0 0d0) (-0.2d0 0.2d0) (-0.2d0 -0.2d0) (0d0 0.25d0) (0d0 -0.25d0))
+  '((-0.25d0 0d0) (-0.2d0 0.2d0) (-0.2d0 -0.2d0) (0d0 0.4d0) (0d0 -0.4d0)
+    (-0.3d0 0.4d0) (-0.3d0 -0.4d0) (-0.5d0 0d0))
   "Where the base may move, as (x y) in its own frame (m), when the arms
 cannot park where it stands: back, back and to either side, to either side.")
 
@@ -61,27 +62,32 @@ object-not-found goes up."
 
 (defun park-arms (arms)
   "Bring ARMS (a list of :left and :right; NIL for both) into the parked pose,
-objects they hold included.  When the robot would collide with both parked,
-park them one at a time, leaving an arm that cannot park where it is; fail
-with manipulation-goal-not-reached only when neither can."
-  (let ((arms (or arms cram-xform.robot:*arms*)))
+objects they hold included; arms parked already stay as they are.  When the
+robot would collide with them all parked, park them one at a time; fail with
+manipulation-goal-not-reached when one cannot park, the others parked."
+  (let* ((robot (plan-robot))
+         (arms (remove-if (lambda (arm) (arm-parked-p arm robot))
+                          (or arms cram-xform.robot:*arms*))))
     (flet ((park (arms)
              (let ((?left (and (member :left arms) :park))
                    (?right (and (member :right arms) :park)))
                (exe:perform (desig:a motion (type moving-arm-joints)
                                      (when ?left (left-joint-states ?left))
                                      (when ?right (right-joint-states ?right)))))))
-      (cpl:with-failure-handling
-          ((common-fail:manipulation-goal-not-reached ()
-             (when (rest arms)
-               (let ((parked (remove-if-not (lambda (arm)
-                                              (handler-case (progn (park (list arm)) t)
-                                                (common-fail:manipulation-goal-not-reached () nil)))
-                                            arms)))
-                 (when parked
-                   (return parked))))))
-        (park arms)
-        arms))))
+      (when arms
+        (cpl:with-failure-handling
+            ((common-fail:manipulation-goal-not-reached ()
+               (when (rest arms)
+                 (let ((failures (loop for arm in arms
+                                       for failure = (handler-case (progn (park (list arm)) nil)
+                                                       (common-fail:manipulation-goal-not-reached (failure)
+                                                         failure))
+                                       when failure collect failure)))
+                   (if failures
+                       (cpl:fail (first failures))
+                       (return arms))))))
+          (park arms)))
+      arms)))
 
 (defun back-off-pose (start offset)
   "The base goal in the map OFFSET (a list x y, m, in the frame of the base

@@ -103,9 +103,42 @@ handle, where the robot's hand goes to move it."
                                                          (- *handle-approach-distance*) 0 0)
                                                         (cl-tf:make-identity-rotation))))))
 
+(defun container-clearance-validator (designator pose)
+  "Reject the base POSE of a location DESIGNATOR with (clear-of-container
+?container) at which the robot would collide with the container's moving
+part at its open position (a fridge door swinging open into the corridor)."
+  (let ((container-designator (desig:desig-prop-value designator :clear-of-container))
+        (robot (and btr:*current-bullet-world*
+                    (btr:object btr:*current-bullet-world* desig:*robot-name*))))
+    (if (not (and container-designator robot))
+        :unknown
+        (let* ((container (find-container container-designator))
+               (environment (btr:find-object (container-environment container)))
+               (joint (container-joint container))
+               (old-joint (btr:joint-state environment joint))
+               (old-pose (btr:pose robot)))
+          (unwind-protect
+               (progn
+                 (setf (btr:joint-state environment joint) (container-open-position container)
+                       (btr:pose robot) (cl-tf:make-pose (cl-tf:origin pose) (cl-tf:orientation pose)))
+                 (if (find-if (lambda (collision)
+                                (and (eq (second collision) environment)
+                                     (equal (third collision) (container-link container))))
+                              (btr:robot-collisions robot))
+                     :reject
+                     :unknown))
+            (setf (btr:pose robot) old-pose
+                  (btr:joint-state environment joint) old-joint))))))
+
+(desig:register-location-validator 'container-clearance-validator 'container-clearance-validator
+                                   :priority 55 :properties '(:clear-of-container)
+                                   :documentation "(clear-of-container ?container): rejects base poses
+at which the robot would collide with the container's door or drawer when open.")
+
 (defun move-container (?container position failure-type)
   "Navigate to a base pose from which an arm reaches in front of the
-container ?CONTAINER (a designator)'s handle and move its joint to POSITION; when the robot cannot stand at a
+container ?CONTAINER (a designator)'s handle, clear of its open door or
+drawer, and move its joint to POSITION; when the robot cannot stand at a
 base pose or would collide there with the moving part, try the next one, up
 to `*container-retries*' times; then fail with FAILURE-TYPE."
   (let* ((container (find-container ?container))
@@ -114,7 +147,8 @@ to `*container-retries*' times; then fail with FAILURE-TYPE."
          (?position position)
          (?handle-pose (handle-approach-pose container))
          (?reach-location (desig:a location (reachable-for pr2)
-                                   (location (desig:a location (pose ?handle-pose))))))
+                                   (location (desig:a location (pose ?handle-pose)))
+                                   (clear-of-container ?container))))
     (cpl:with-retry-counters ((base-pose-retries *container-retries*))
       (cpl:with-failure-handling
           (((or common-fail:manipulation-failure common-fail:navigation-failure) (failure)

@@ -60,22 +60,34 @@ opening plus `*pre-grasp-opening-margin*', at most fully open."
        (+ (cram-xform.robot:grasp-gripper-opening type grasp) *pre-grasp-opening-margin*)))
 
 (defun feasible-grasp (robot object arms &optional grasps)
-  "The first of ARMS and of GRASPS (by default the grasps of OBJECT's type)
-with which ROBOT, standing where it stands, its gripper opened for the
+  "The first of GRASPS (by default the grasps of OBJECT's type, side grasps
+before the top one) and of ARMS with which ROBOT, standing where it stands, its gripper opened for the
 grasp, reaches OBJECT (a world item) through the pre-grasp, grasp and lift
 poses free of collisions, as two values
 (arm grasp); NIL when none does."
   (let* ((type (btr:item-type object))
          (grasps (or grasps (cram-xform.robot:object-type-grasps type)))
          (pose (btr:pose object)))
-    (dolist (arm arms (values nil nil))
-      (dolist (grasp grasps)
+    (dolist (grasp grasps (values nil nil))
+      (dolist (arm arms)
         (when (cram-xform.robot:with-joint-states
                   (robot (list (cons (cram-xform.robot:gripper-joint arm)
                                      (pre-grasp-opening type grasp))))
                 (cram-xform.robot:grasp-configurations robot arm type grasp pose
                                                        :object object :torso :search))
           (return-from feasible-grasp (values arm grasp)))))))
+
+(defun held-grasp (robot arm object)
+  "The grasp of OBJECT's type by which ROBOT's ARM holds OBJECT: the one whose
+tool orientation in the object's frame is nearest to how it holds it now."
+  (let* ((type (btr:item-type object))
+         (held (cl-tf:orientation (cl-tf:transform->pose
+                                   (cl-tf:transform-inv
+                                    (cl-tf:pose->transform (held-object-offset robot arm object)))))))
+    (first (sort (copy-list (cram-xform.robot:object-type-grasps type)) #'<
+                 :key (lambda (grasp)
+                        (cl-tf:angle-between-quaternions
+                         held (cl-tf:orientation (cram-xform.robot:grasp-pose type grasp))))))))
 
 (defun turned-half-round (pose)
   "POSE turned by pi about the vertical through its origin."

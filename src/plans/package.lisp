@@ -7,7 +7,7 @@
   (:export
    ;; robot-knowledge.lisp
    #:*arm-preference* #:plan-robot #:held-object #:free-arms #:object-world-object
-   #:object-arm #:arms-parked-p #:next-location-solution
+   #:object-arm #:arm-parked-p #:arms-parked-p #:next-location-solution
    ;; time-accounting.lisp
    #:*accounted-functions* #:time-accounts #:make-time-accounts #:with-time-accounting
    #:time-account-seconds #:time-account-calls
@@ -18,7 +18,7 @@
    #:*search-retries* #:search-for-object
    ;; manipulation-poses.lisp
    #:pose-in-map #:held-object-offset #:placing-tool-poses #:*pre-grasp-opening-margin*
-   #:pre-grasp-opening #:feasible-grasp #:*lift-heights* #:clear-lift-pose
+   #:pre-grasp-opening #:feasible-grasp #:held-grasp #:turned-half-round #:*lift-heights* #:clear-lift-pose
    #:feasible-placement
    ;; picking-up.lisp, placing.lisp
    #:pick-up #:*placement-check-seconds* #:place
@@ -28,7 +28,7 @@
    ;; containers.lisp
    #:*container-retries* #:*handle-approach-distance* #:*container-types* #:container #:container-p #:find-container
    #:container-environment #:container-link #:container-joint #:container-handle-link
-   #:container-open-position #:container-closed-position #:container-open-p
+   #:container-open-position #:container-closed-position #:container-open-p #:container-clearance-validator
    #:access-container #:close-container #:transport-from-container
    ;; carrier-locations.lisp
    #:*carrier-slots* #:*slot-clearance* #:carrier-location-generator

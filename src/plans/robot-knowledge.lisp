@@ -39,13 +39,15 @@ perception or a plan has resolved it), or NIL."
     (and object
          (find-if (lambda (arm) (eq object (held-object arm robot))) *arm-preference*))))
 
+(defun arm-parked-p (arm &optional (robot (plan-robot)))
+  "True when ROBOT's ARM stands in the parked pose."
+  (every (lambda (entry)
+           (< (abs (- (btr:joint-state robot (car entry)) (cdr entry))) 1d-3))
+         (cram-xform.robot:parked-arm-positions arm)))
+
 (defun arms-parked-p (&optional (robot (plan-robot)))
   "True when both of ROBOT's arms stand in the parked pose."
-  (every (lambda (arm)
-           (every (lambda (entry)
-                    (< (abs (- (btr:joint-state robot (car entry)) (cdr entry))) 1d-3))
-                  (cram-xform.robot:parked-arm-positions arm)))
-         cram-xform.robot:*arms*))
+  (every (lambda (arm) (arm-parked-p arm robot)) cram-xform.robot:*arms*))
 
 (defun next-location-solution (designator)
   "The designator of the next solution of the location DESIGNATOR, or NIL
