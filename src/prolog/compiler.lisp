@@ -293,7 +293,11 @@ query or a goal called at run time may not."
          (arity (length builders)))
     (lambda (machine)
       (let ((frame (machine-frame machine))
-            (arguments (make-array arity)))
+            ;; Clauses keep the vector (in the choicepoint of their
+            ;; alternatives); predicates defined in Lisp do not.
+            (arguments (if (eq (predicate-kind predicate) :lisp)
+                           (reusable-argument-vector machine arity)
+                           (make-array arity))))
         (dotimes (index arity)
           (setf (svref arguments index)
                 (funcall (the function (svref builders index)) machine frame)))

@@ -99,8 +99,9 @@ to go on with."
                     (:copier nil))
   "The state of one running query: the registers (GOAL, FRAME, CUT-BARRIER,
 CONTINUATION), the stack of CHOICEPOINTS (its newest, linked by PREVIOUS),
-the TRAIL, and the serials of variables: BOUNDARY is the newest
-choicepoint's, below which a binding must be trailed."
+the TRAIL, the serials of variables (BOUNDARY is the newest choicepoint's,
+below which a binding must be trailed), and ARGUMENT-VECTORS, reused for
+calls of predicates defined in Lisp."
   (goal nil :type (or null function))
   (frame #() :type simple-vector)
   (cut-barrier nil)
@@ -109,7 +110,18 @@ choicepoint's, below which a binding must be trailed."
   (boundary 0 :type fixnum)
   (next-serial 0 :type fixnum)
   (trail (make-array 64) :type simple-vector)
-  (trail-top 0 :type fixnum))
+  (trail-top 0 :type fixnum)
+  (argument-vectors (make-array 8 :initial-element nil) :type simple-vector))
+
+(defun reusable-argument-vector (machine arity)
+  "A vector of ARITY elements for the arguments of a call of a predicate
+defined in Lisp, which reads its arguments at once and keeps no reference to
+the vector: the same one each time for MACHINE and ARITY."
+  (let ((vectors (machine-argument-vectors machine)))
+    (if (< arity (length vectors))
+        (or (svref vectors arity)
+            (setf (svref vectors arity) (make-array arity)))
+        (make-array arity))))
 
 (defvar *machine* nil
   "The machine running the current goal, for predicates written in Lisp.")

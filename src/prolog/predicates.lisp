@@ -85,7 +85,8 @@ BY-CONSTANT (one clause, or arity 0), every call tries ALL."
 :lisp.  For :clauses, GROUPS holds ((fact-group . clauses) ...) in the order
 the groups were first defined, INDEXES the clause index of each fixed arity
 and VARIADIC the clauses taking any number of arguments from some arity on.
-For :lisp, FUNCTION takes the vector of a call's arguments and returns NIL
+For :lisp, FUNCTION takes the vector of a call's arguments (which it must
+read at once and not keep: the machine reuses it) and returns NIL
 (failure), a generator of solutions, or anything else (one solution);
 DEFINER says what defined it."
   (name "" :type simple-string)

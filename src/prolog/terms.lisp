@@ -11,7 +11,7 @@
 (defun map-term (function term)
   "TERM with every logic variable (bound ones followed) replaced by what
 FUNCTION returns for it, FUNCTION being called on the unbound variables.
-Parts that do not change are shared."
+Parts that do not change are shared, and walking them allocates nothing."
   (declare (optimize speed) (function function))
   (labels ((walk (term)
              (let ((term (deref term)))
@@ -20,31 +20,49 @@ Parts that do not change are shared."
                      (t term))))
            (walk-list (list)
              ;; The spine is walked in a loop, the elements recursively, so
-             ;; that a long list does not nest calls.  A link through a bound
-             ;; variable changes the list, as does a changed element.
-             (let ((new-elements '())
-                   (changed nil)
-                   (cell list))
-               (loop
-                 (let* ((element (car cell))
-                        (new-element (walk element)))
-                   (unless (eq new-element element)
-                     (setf changed t))
-                   (push new-element new-elements))
-                 (let* ((link (cdr cell))
-                        (rest (if (lazy-tail-p link) link (deref link))))
-                   (unless (eq rest link)
-                     (setf changed t))
-                   (if (consp rest)
-                       (setf cell rest)
-                       (let ((new-rest (if (logic-variable-p rest) (funcall function rest) rest)))
-                         (unless (eq new-rest rest)
-                           (setf changed t))
-                         (return (if changed
-                                     (let ((result new-rest))
-                                       (dolist (element new-elements result)
-                                         (setf result (cons element result))))
-                                     list)))))))))
+             ;; that a long list nests no calls.  Nothing is copied until a
+             ;; change (a changed element, or a link through a bound
+             ;; variable); then the cells before it are copied and the rest
+             ;; is built as it is walked.
+             (let ((cell list)
+                   (copy nil)
+                   (copy-end nil))
+               (flet ((extend (element)
+                        (let ((new-cell (list element)))
+                          (if copy-end
+                              (setf (cdr copy-end) new-cell)
+                              (setf copy new-cell))
+                          (setf copy-end new-cell)))
+                      (start-copy (before)
+                        (unless copy
+                          (loop for each = list then (cdr each)
+                                until (eq each before)
+                                do (let ((new-cell (list (car each))))
+                                     (if copy-end
+                                         (setf (cdr copy-end) new-cell)
+                                         (setf copy new-cell))
+                                     (setf copy-end new-cell))))))
+                 (loop
+                   (let* ((element (car cell))
+                          (new-element (walk element)))
+                     (cond (copy (extend new-element))
+                           ((not (eq new-element element))
+                            (start-copy cell)
+                            (extend new-element))))
+                   (let* ((link (cdr cell))
+                          (rest (if (lazy-tail-p link) link (deref link))))
+                     (when (and (not copy) (not (eq rest link)))
+                       (start-copy (cdr cell))
+                       (unless copy
+                         (extend (car cell))))
+                     (if (consp rest)
+                         (setf cell rest)
+                         (let ((new-rest (if (logic-variable-p rest) (funcall function rest) rest)))
+                           (when (and (not copy) (not (eq new-rest rest)))
+                             (start-copy (cdr cell)))
+                           (return (if copy
+                                       (progn (setf (cdr copy-end) new-rest) copy)
+                                       list))))))))))
     (walk term)))
 
 (defun resolved-term (term)

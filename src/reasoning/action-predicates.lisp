@@ -58,7 +58,8 @@ state of one query), the TOP-LEVEL and PATH terms, the TREE and ROOT found."
   "The subtree-lookup of the latest goal that named a subtree.  A query asks
 for the same subtree again and again (task-transporting-action with the
 same top-level name and path for every candidate), so finding it once per
-query is enough; another query never shares the entry.")
+query is enough; another query never shares the entry.  It keeps the last
+query's tree alive until the next lookup.")
 
 (defun subtree-root (top-level path)
   "The task tree that TOP-LEVEL names and its node at PATH (two values), or NIL."
@@ -72,7 +73,10 @@ query is enough; another query never shares the entry.")
         (let* ((tree (and (bound-p top-level) (find-task-tree top-level)))
                (root (and tree (bound-p path) (task-at-path tree (prolog:term-pattern path)))))
           (when root
-            (setf *last-subtree-lookup* (make-subtree-lookup machine top-level path tree root))
+            ;; A path holding variables may mean another path once they are
+            ;; bound: only ground ones are remembered.
+            (when (prolog:ground-term-p path)
+              (setf *last-subtree-lookup* (make-subtree-lookup machine top-level path tree root)))
             (values tree root))))))
 
 (defun specific-action (top-level path type task designator)

@@ -16,6 +16,24 @@
     (is (equal (list 'a first-object second-object)
                (prolog::sort-terms (list first-object 'a second-object first-object 'a))))))
 
+(test resolving-a-term-shares-what-holds-no-variable
+  (let* ((machine (prolog::make-machine))
+         (tail (prolog::fresh-variable machine))
+         (element (prolog::fresh-variable machine))
+         (ground (list 'a (list 'b 'c) 'd)))
+    (is (eq ground (prolog:resolved-term ground)))
+    (prolog::machine-unify machine tail '(y z))
+    (prolog::machine-unify machine element 'x)
+    (let ((through-link (list* 'w tail)))
+      (is (equal '(w y z) (prolog:resolved-term through-link))))
+    (let* ((shared (list 'e 'f))
+           (term (list 'a element shared))
+           (resolved (prolog:resolved-term term)))
+      (is (equal '(a x (e f)) resolved))
+      (is (eq shared (third resolved))))
+    (let ((open (list* 1 2 (prolog::fresh-variable machine '?rest))))
+      (is (equal '(1 2 . ?rest) (prolog:term-pattern open))))))
+
 (test exported-variables-come-back-as-the-same-variables
   (let* ((machine (prolog::make-machine))
          (variable (prolog::fresh-variable machine))
