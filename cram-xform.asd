@@ -245,7 +245,11 @@ extensions, pp-plans)."
                (:file "rule-applications")
                (:file "transformation-predicates")
                (:file "apply-rules")
-               (:file "transformation-pictures")))
+               (:file "transformation-pictures")
+               (:file "rule-support")
+               (:file "both-hands-rule")
+               (:file "tray-rule")
+               (:file "environment-rule")))
 
 (defsystem "cram-xform/evaluation"
   :description "Metrics, statistics, the batch runner, its store and its reports."
