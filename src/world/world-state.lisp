@@ -86,8 +86,10 @@
                   (joint-positions object) (copy-seq (object-state-joint-positions entry)))
             (ffi:compute-link-poses (kinematic-model object) (joint-positions object)
                                     (link-poses object)))))
-      (ffi:set-bodies-states (if recreated (all-body-handles saved-objects) (world-state-bodies state))
-                             (world-state-body-states state))))
+      ;; Objects put back have new bodies: from now on the state restores those.
+      (when recreated
+        (setf (world-state-bodies state) (all-body-handles saved-objects)))
+      (ffi:set-bodies-states (world-state-bodies state) (world-state-body-states state))))
   (ffi:reset-physics-simulation (physics-world world))
   world)
 

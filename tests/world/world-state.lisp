@@ -61,6 +61,18 @@
       (setf (btr:pose :tray) (at 2 0 0.5))
       (is (near-p 2 (x-of (btr:object world :cup)))))))
 
+(test a-state-restores-again-after-an-object-came-back
+  ;; The object put back has new bodies; the next restore must use them.
+  (btr:with-new-world (world)
+    (add-pile world)
+    (let ((state (btr:world-state world))
+          (poses (all-poses world)))
+      (btr:remove-object world :box-1)
+      (btr:restore-world-state state)
+      (setf (btr:pose :box-1) (at 4 4 4))
+      (btr:restore-world-state state)
+      (is (equalp poses (all-poses world))))))
+
 (test attachments-and-joints-come-back
   (btr:with-new-world (world)
     (let* ((arm (add-test-arm world))
