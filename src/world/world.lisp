@@ -21,9 +21,13 @@
   (:documentation "A projection world as in CRAM's bullet reasoning: a physics
 world and the named objects in it."))
 
+(defvar *live-worlds* (make-hash-table :test 'eq :weakness :key :synchronized t)
+  "The worlds not destroyed yet (weakly: a world that became garbage is gone).")
+
 (defmethod initialize-instance :after ((world bt-reasoning-world) &key gravity)
   (when gravity
-    (setf (ffi:physics-world-gravity (physics-world world)) gravity)))
+    (setf (ffi:physics-world-gravity (physics-world world)) gravity))
+  (setf (gethash world *live-worlds*) t))
 
 (defun make-world (&key gravity)
   "A new, empty world (GRAVITY three reals, by default 0 0 -9.81).  Its native
@@ -32,6 +36,7 @@ side is freed by `destroy-world' or, failing that, when it becomes garbage."
 
 (defun destroy-world (world)
   "Free WORLD's bodies and renderers now; WORLD may not be used after."
+  (remhash world *live-worlds*)
   (dolist (entry (world-renderers world))
     (ffi:destroy-renderer (cdr entry)))
   (setf (world-renderers world) '())
@@ -42,6 +47,19 @@ side is freed by `destroy-world' or, failing that, when it becomes garbage."
   (clrhash (body-owners world))
   (setf (object-order world) '())
   (values))
+
+(defun live-worlds ()
+  "The worlds made and not destroyed yet (and not garbage)."
+  (loop for world being the hash-keys of *live-worlds* collect world))
+
+(defun destroy-live-worlds ()
+  "Destroy every world not destroyed yet.  Run when the process exits: the
+native library's handle tables are freed after the C runtime has begun to
+shut down, and an off-screen renderer freed then takes the process down."
+  (mapc #'destroy-world (live-worlds))
+  (values))
+
+(pushnew 'destroy-live-worlds sb-ext:*exit-hooks*)
 
 (defmacro with-current-bullet-world (world &body body)
   "Run BODY with `*current-bullet-world*' bound to WORLD."

@@ -60,6 +60,14 @@
       (is (< before (cram-xform.ffi:live-object-count))))
     (is (>= before (cram-xform.ffi:live-object-count)))))
 
+(test live-worlds-are-the-worlds-not-destroyed-yet
+  (let ((world (btr:make-world)))
+    (is (member world (btr:live-worlds)))
+    (btr:destroy-world world)
+    (is (not (member world (btr:live-worlds))))
+    ;; The process destroys the worlds still alive when it exits.
+    (is (member 'btr:destroy-live-worlds sb-ext:*exit-hooks*))))
+
 (test gravity-can-be-given
   (btr:with-new-world (world :gravity '(0 0 -1))
     (is (near-p -1 (cl-tf:z (btr:world-gravity world))))))
