@@ -493,10 +493,24 @@ Prolog and rewriting its own plans with transformation rules."
 (defsystem "cram-xform/tests/plans"
   :description "Tests of the plans layer."
   :around-compile cram-xform-strict-compilation
-  :depends-on ("cram-xform/tests/core" "cram-xform/plans")
+  :depends-on ("cram-xform/tests/core" "cram-xform/plans" "cram-xform/reasoning")
   :pathname "tests/plans/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "fixtures")
+               (:file "robot-knowledge")
+               (:file "time-accounting")
+               (:file "atomic-actions")
+               (:file "searching")
+               (:file "manipulation-poses")
+               (:file "picking-up")
+               (:file "placing")
+               (:file "fetching")
+               (:file "delivering")
+               (:file "transporting")
+               (:file "containers")
+               (:file "carrier-locations")
+               (:file "action-groundings")))
 
 (defsystem "cram-xform/tests/transformation"
   :description "Tests of the transformation layer."

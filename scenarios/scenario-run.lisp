@@ -76,7 +76,7 @@ plan runs in that tree, following its code replacements; else in a new one.
 With PICTURES-DIRECTORY, PNGs of the kitchen at the start and at the end are
 written there.  Returns a `scenario-run' with the tree and the goal check."
   (let ((scenario (find-scenario scenario))
-        (start (get-internal-real-time)))
+        (start (cpl:wall-time)))
     (with-scenario-world (scenario)
       (let ((*random-state* (sb-ext:seed-random-state seed))
             (pictures '()))
@@ -103,8 +103,7 @@ written there.  Returns a `scenario-run' with the tree and the goal check."
                                  (cpl:get-top-level-task-tree (scenario-plan scenario))
                                  goal-check failure
                                  (cram-xform.robot:projection-clock-time clock)
-                                 (/ (float (- (get-internal-real-time) start) 1d0)
-                                    internal-time-units-per-second)
+                                 (- (cpl:wall-time) start)
                                  pictures))))))))
 
 (defmethod print-object ((run scenario-run) stream)

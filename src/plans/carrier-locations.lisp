@@ -4,7 +4,8 @@
 
 ;;; A tray has places for upright objects (cram-xform.robot:tray-slot-pose);
 ;;; the solutions are the poses, in the map, of the places no other object
-;;; stands on, in order, for an object of the (for ...) object's type.  The
+;;; stands on, in order, for an object of the (for ...) object's type, each
+;;; in both orientations that keep its footprint.  The
 ;;; carrier is an object designator (resolved: the tray was seen), a world
 ;;; object or its name.  Delivering to such a location puts the object on the
 ;;; tray, where the grippers process module attaches it, so that it travels
@@ -46,15 +47,30 @@ centre before the place counts as taken.")
                            *slot-clearance*)))))
           (btr:objects (btr:world carrier)))))
 
+(defun facing-away-first (pose from)
+  "POSE and POSE turned half round, the one whose x axis points away from the
+point FROM first: an object put down with its front away from the robot is
+taken by its front grasp as it was picked up."
+  (let* ((turned (turned-half-round pose))
+         (away (cl-tf:v- (cl-tf:origin pose) from))
+         (x-axis (cl-tf:rotate (cl-tf:orientation pose) (cl-tf:make-3d-vector 1 0 0))))
+    (if (minusp (+ (* (cl-tf:x away) (cl-tf:x x-axis)) (* (cl-tf:y away) (cl-tf:y x-axis))))
+        (list (pose-in-map turned) pose)
+        (list pose (pose-in-map turned)))))
+
 (defun carrier-free-slot-poses (carrier type &key placed slot)
   "The poses-stamped in the map of the places of the world object CARRIER on
 which no item other than PLACED stands, for an object of TYPE; only place
-SLOT when given."
-  (loop for index in (if slot (list slot) (alexandria:iota *carrier-slots*))
-        for pose = (pose-in-map (cram-xform.robot:object-relative->map
-                                 (btr:pose carrier) (cram-xform.robot:tray-slot-pose index type)))
-        unless (slot-taken-p carrier placed pose)
-          collect pose))
+SLOT when given.  Each place comes twice, the object turned either way round
+(its footprint is the same), the one facing away from the robot first."
+  (let ((robot (btr:object (btr:world carrier) desig:*robot-name*)))
+    (loop for index in (if slot (list slot) (alexandria:iota *carrier-slots*))
+          for pose = (pose-in-map (cram-xform.robot:object-relative->map
+                                   (btr:pose carrier) (cram-xform.robot:tray-slot-pose index type)))
+          unless (slot-taken-p carrier placed pose)
+            append (if robot
+                       (facing-away-first pose (cl-tf:origin (btr:pose robot)))
+                       (list pose (pose-in-map (turned-half-round pose)))))))
 
 (defun carrier-location-generator (designator)
   "The solutions of (a location (on-carrier ?carrier) (for ?object) [(slot n)]):
@@ -77,3 +93,71 @@ the free places of the carrier for the object, in order."
                                    :priority 15 :properties '(:on-carrier :for :slot)
                                    :documentation "(on-carrier ?tray) (for ?object) [(slot n)]:
 the free places of the tray for the object.")
+
+;;; A carrier held by its rim cannot be put down flat in the middle of a
+;;; table: the finger under the rim would be inside the table.  It goes down
+;;; at the table's edge instead, its grasped end out over the edge.
+
+(defparameter *carrier-edge-clearance* 0.04d0
+  "How far (m) beyond the table's edge the grasp point of a carrier put down
+at the edge lies: the finger pads reach 0.028 m past the grasp point.")
+
+(defun surface-box-frame (link-name)
+  "The pose in the map of the centre of the collision box of the kitchen link
+LINK-NAME, and the box's x and y sizes, as three values."
+  (let* ((environment (or (find-if (lambda (object)
+                                     (and (typep object 'btr:robot-object)
+                                          (member link-name (btr:link-names object) :test #'string=)))
+                                   (btr:objects btr:*current-bullet-world*))
+                          (error "No environment of the world has a link named ~s." link-name)))
+         (geometry (or (find :box (ffi:urdf-link-collisions (ffi:find-urdf-link (btr:urdf environment) link-name))
+                             :key #'ffi:urdf-geometry-type)
+                       (error "The link ~s has no collision box to stand things on." link-name)))
+         (center (cl-tf:transform-pose (cl-tf:pose->transform (btr:link-pose environment link-name))
+                                       (cl-tf:list->pose (ffi:urdf-geometry-origin geometry)))))
+    (destructuring-bind (size-x size-y size-z) (ffi:urdf-geometry-size geometry)
+      (declare (ignore size-z))
+      (values center (float size-x 1d0) (float size-y 1d0)))))
+
+(defun carrier-edge-pose (carrier-type surface-link x y)
+  "The pose in the map at which a carrier of CARRIER-TYPE (a tray) stands on
+the surface link SURFACE-LINK (\"kitchen_island_surface\") near the point X
+Y, at the surface's edge nearest that point: its grasped end out over the
+edge by `*carrier-edge-clearance*', so that the finger under its rim is off
+the surface, and the grasp facing out, where the robot stands."
+  (multiple-value-bind (center size-x size-y) (surface-box-frame surface-link)
+    (let* ((grasp (cram-xform.robot:find-grasp carrier-type
+                                               (first (cram-xform.robot:object-type-grasps carrier-type))))
+           (reach (abs (cl-tf:dot-product (cram-xform.robot:grasp-position grasp)
+                                          (cram-xform.robot:grasp-approach grasp))))
+           (inset (- reach *carrier-edge-clearance*))
+           (frame (cl-tf:pose->transform center))
+           (local (cl-tf:transform-point (cl-tf:transform-inv frame) (cl-tf:make-3d-vector x y 0)))
+           (half-x (* 0.5d0 size-x))
+           (half-y (* 0.5d0 size-y))
+           ;; The edges, as (distance-from-the-point outward-normal-x outward-normal-y).
+           (edges (list (list (- half-x (cl-tf:x local)) 1d0 0d0)
+                        (list (+ half-x (cl-tf:x local)) -1d0 0d0)
+                        (list (- half-y (cl-tf:y local)) 0d0 1d0)
+                        (list (+ half-y (cl-tf:y local)) 0d0 -1d0)))
+           (edge (first (sort edges #'< :key #'first))))
+      (destructuring-bind (distance normal-x normal-y) edge
+        (declare (ignore distance))
+        (multiple-value-bind (minimum maximum) (cram-xform.robot:object-type-bounds carrier-type)
+          (let* ((half-width (max (abs (second minimum)) (abs (second maximum))))
+                 (u (if (zerop normal-x)
+                        (max (- half-width half-x) (min (- half-x half-width) (cl-tf:x local)))
+                        (* normal-x (- half-x inset))))
+                 (v (if (zerop normal-y)
+                        (max (- half-width half-y) (min (- half-y half-width) (cl-tf:y local)))
+                        (* normal-y (- half-y inset))))
+                 (position (cl-tf:transform-point frame (cl-tf:make-3d-vector u v 0)))
+                 ;; The carrier's +x, its grasp's approach, points inwards.
+                 (inward (cl-tf:rotate (cl-tf:orientation center)
+                                       (cl-tf:make-3d-vector (- normal-x) (- normal-y) 0)))
+                 (yaw (atan (cl-tf:y inward) (cl-tf:x inward)))
+                 (height (+ (cram-xform.robot:surface-top-height surface-link)
+                            (cram-xform.robot:object-type-bottom-height carrier-type))))
+            (cl-tf:make-pose-stamped desig:*map-frame* (cpl:projection-time)
+                                     (cl-tf:make-3d-vector (cl-tf:x position) (cl-tf:y position) height)
+                                     (cl-tf:euler->quaternion :az yaw))))))))

@@ -32,4 +32,4 @@
    #:access-container #:close-container #:transport-from-container
    ;; carrier-locations.lisp
    #:*carrier-slots* #:*slot-clearance* #:carrier-location-generator
-   #:carrier-free-slot-poses))
+   #:carrier-free-slot-poses #:*carrier-edge-clearance* #:carrier-edge-pose))

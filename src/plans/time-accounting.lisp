@@ -4,7 +4,8 @@
 
 ;;; The accounted functions are wrapped (SBCL's encapsulation, the mechanism
 ;;; under trace) only inside `with-time-accounting', so runs outside it pay
-;;; nothing.  A call is counted in the category of the outermost accounted
+;;; nothing.  Calls are timed by the wall clock to the microsecond
+;;; (get-internal-real-time advances in steps of milliseconds here).  A call is counted in the category of the outermost accounted
 ;;; call it happens in, so no second counts twice.  The wrapping is global:
 ;;; use it where one thread runs, as the benchmarks do.
 
@@ -41,12 +42,11 @@ as (category function-name...).")
   (lambda (function &rest arguments)
     (if *accounting-inside*
         (apply function arguments)
-        (let ((start (get-internal-real-time))
+        (let ((start (cpl:wall-time))
               (*accounting-inside* t))
           (unwind-protect (apply function arguments)
             (incf (gethash category (time-accounts-seconds accounts) 0d0)
-                  (/ (float (- (get-internal-real-time) start) 1d0)
-                     internal-time-units-per-second))
+                  (- (cpl:wall-time) start))
             (incf (gethash category (time-accounts-calls accounts) 0)))))))
 
 (defun call-with-time-accounting (accounts function)

@@ -1,0 +1,67 @@
+;;;; Tests of src/plans/carrier-locations.lisp: places on a tray, delivering onto it, and the tray's place at a table's edge.
+
+(in-package #:cram-xform.plans.tests)
+
+(def-suite carrier-locations :in plans :description "Places on a carrier.")
+
+(in-suite carrier-locations)
+
+(test a-tray-has-three-free-places-until-something-stands-on-one
+  (with-plan-world (:tray)
+    (let* ((tray (world-object :tray-1))
+           (places (pp-plans:carrier-free-slot-poses tray :milk)))
+      ;; Each place in both orientations, the milk's front away from the robot first.
+      (is (= (* 2 pp-plans:*carrier-slots*) (length places)))
+      (is (cl-tf:v= (cl-tf:origin (first places)) (cl-tf:origin (second places)) 1d-12))
+      (is (plusp (cl-tf:x (cl-tf:rotate (cl-tf:orientation (first places)) (cl-tf:make-3d-vector 1 0 0)))))
+      (setf (btr:pose (world-object :cup-1)) (third places))
+      (is (= (* 2 (1- pp-plans:*carrier-slots*)) (length (pp-plans:carrier-free-slot-poses tray :milk))))
+      ;; The place the cup takes counts as free for the cup itself.
+      (is (= (* 2 pp-plans:*carrier-slots*)
+             (length (pp-plans:carrier-free-slot-poses tray :cup :placed (world-object :cup-1))))))))
+
+(test a-location-on-the-carrier-is-resolved-to-its-first-free-place
+  (with-plan-world (:tray)
+    (let* ((?tray (desig:an object (type tray) (name :tray-1)))
+           (?milk (desig:an object (type milk) (name :milk-1)))
+           (location (desig:a location (on-carrier ?tray) (for ?milk))))
+      (is (cl-tf:v= (cl-tf:origin (first (pp-plans:carrier-free-slot-poses (world-object :tray-1) :milk)))
+                    (cl-tf:origin (desig:reference location)) 1d-9))
+      (signals desig:designator-error
+        (desig:reference (desig:a location (on-carrier ?tray)))))))
+
+(test a-tray-goes-down-at-the-islands-edge-its-grasp-facing-out
+  (with-plan-world (:tray)
+    (let ((pose (pp-plans:carrier-edge-pose :tray "kitchen_island_surface" -0.95d0 1.6d0)))
+      ;; The island's edge on the corridor side is at x -0.668.
+      (is (< -0.9d0 (cl-tf:x (cl-tf:origin pose)) -0.75d0))
+      (is (< (abs (- 1.6d0 (cl-tf:y (cl-tf:origin pose)))) 1d-9))
+      ;; The tray's +x, its rim grasp's approach, points away from the corridor.
+      (is (< (cl-tf:x (cl-tf:rotate (cl-tf:orientation pose) (cl-tf:make-3d-vector 1 0 0))) -0.99d0)))))
+
+(test objects-delivered-onto-the-tray-travel-with-it-to-the-island
+  (with-plan-world (:tray)
+    (let ((?tray (desig:an object (type tray)))
+          (?counter (counter-location)))
+      (with-plan-run (value tree failure)
+          (progn
+            (exe:perform (desig:an action (type searching) (object ?tray) (location ?counter)))
+            (dolist (?type '(:breakfast-cereal :milk))
+              (let ((?object (desig:an object (type ?type))))
+                (exe:perform (desig:an action (type fetching) (object ?object) (location ?counter)))
+                (exe:perform (desig:an action (type delivering) (object ?object)
+                                       (target (desig:a location (on-carrier ?tray) (for ?object)))))))
+            (let ((?edge (pp-plans:carrier-edge-pose :tray "kitchen_island_surface" -0.9d0 1.6d0)))
+              (exe:perform (desig:an action (type transporting) (object ?tray) (location ?counter)
+                                     (target (desig:a location (pose ?edge)))))))
+        (is (null failure))
+        (let ((world btr:*current-bullet-world*))
+          (dolist (name '(:breakfast-cereal-1 :milk-1))
+            (let ((origin (cl-tf:origin (btr:pose (world-object name)))))
+              ;; On the tray, on the island, standing on their own.
+              (is (< (cl-tf:x origin) -0.668d0) "~a is not over the island" name)
+              (is (< (abs (- 1.6d0 (cl-tf:y origin))) 0.25d0))
+              (is (null (btr:object-attachment (world-object name))))
+              (is (btr:stable-p world name))))
+          (is (null (pp-plans:held-object :right)))
+          (is (null (pp-plans:held-object :left))))))))
