@@ -552,7 +552,14 @@ Prolog and rewriting its own plans with transformation rules."
   :depends-on ("cram-xform/tests/core" "cram-xform/scenarios")
   :pathname "tests/scenarios/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "fixtures")
+               (:file "scenario")
+               (:file "scenario-world")
+               (:file "goal-check")
+               (:file "pictures")
+               (:file "scenario-run")
+               (:file "thesis-scenarios")))
 
 (defsystem "cram-xform/tests"
   :description "Every test of cram-xform; test-op runs them and reports

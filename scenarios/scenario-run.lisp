@@ -66,20 +66,26 @@ the goal poses of its carried-out going motions, in time order."
   (merge-pathnames (format nil "~(~a~)-seed-~d-~(~a~).png" (scenario-name scenario) seed moment)
                    (uiop:ensure-directory-pathname directory)))
 
-(defun run-scenario (scenario &key (seed 1) task-tree pictures-directory
+(defun run-scenario (scenario &key (seed 1) (items 4) task-tree pictures-directory before-run
                                    (goal-tolerance *goal-position-tolerance*))
-  "Run SCENARIO (a scenario or what `find-scenario' takes) once: restore its
+  "Run SCENARIO (a scenario, a scenario's name, or a thesis scenario's number
+with ITEMS for scenario 1, see `find-scenario') once: restore its
 initial world, bind *random-state* to a state made from SEED, run its
 top-level plan with the projected robot and check its goals.  With
 TASK-TREE (a task tree, for instance one a transformation rule changed), the
 plan runs in that tree, following its code replacements; else in a new one.
 With PICTURES-DIRECTORY, PNGs of the kitchen at the start and at the end are
-written there.  Returns a `scenario-run' with the tree and the goal check."
-  (let ((scenario (find-scenario scenario))
+written there.  BEFORE-RUN, when given, is called with the world once it is
+restored, before anything else (to change the world for one run: remove an
+object, block a place).  Returns a `scenario-run' with the tree and the goal
+check."
+  (let ((scenario (find-scenario scenario :items items))
         (start (cpl:wall-time)))
     (with-scenario-world (scenario)
       (let ((*random-state* (sb-ext:seed-random-state seed))
             (pictures '()))
+        (when before-run
+          (funcall before-run btr:*current-bullet-world*))
         (when pictures-directory
           (setf pictures (list :start (save-kitchen-picture
                                        (picture-pathname pictures-directory scenario seed :start)))))
