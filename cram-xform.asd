@@ -249,6 +249,7 @@ extensions, pp-plans)."
                (:file "rule-support")
                (:file "both-hands-rule")
                (:file "tray-rule")
+               (:file "carrier-placement")
                (:file "environment-rule")))
 
 (defsystem "cram-xform/evaluation"
@@ -515,10 +516,23 @@ Prolog and rewriting its own plans with transformation rules."
 (defsystem "cram-xform/tests/transformation"
   :description "Tests of the transformation layer."
   :around-compile cram-xform-strict-compilation
-  :depends-on ("cram-xform/tests/core" "cram-xform/transformation")
+  :depends-on ("cram-xform/tests/core" "cram-xform/transformation" "cram-xform/scenarios")
   :pathname "tests/transformation/"
   :serial t
-  :components ((:file "package")))
+  :components ((:file "package")
+               (:file "fixtures")
+               (:file "test-rules")
+               (:file "rule-registry")
+               (:file "top-level-plan")
+               (:file "rule-applications")
+               (:file "transformation-predicates")
+               (:file "apply-rules")
+               (:file "transformation-pictures")
+               (:file "rule-support")
+               (:file "both-hands-rule")
+               (:file "tray-rule")
+               (:file "carrier-placement")
+               (:file "environment-rule")))
 
 (defsystem "cram-xform/tests/evaluation"
   :description "Tests of the evaluation layer."

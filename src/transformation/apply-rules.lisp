@@ -9,8 +9,7 @@ solutions of its query, NIL when it does not apply.  Whether it is enabled
 does not matter."
   (let ((query (transformation-rule-query rule-name)))
     (recorded-task-tree top-level-name)
-    (with-top-level-plan (top-level-name)
-      (prolog:prolog query))))
+    (solutions-for-top-level-plan top-level-name query)))
 
 (defun applicable-rules (top-level-name)
   "The names of the enabled rules whose queries hold for the recorded task
@@ -39,11 +38,11 @@ Returns the name of the rule applied and its `rule-application' record, or
 NIL when no rule applies.  Signals `no-recorded-task-tree' when the plan has
 not run."
   (let ((tree (recorded-task-tree top-level-name)))
-    (with-top-level-plan (top-level-name)
-      (dolist (name (enabled-transformation-rules) nil)
-        (let ((input-schema (prolog:prolog (transformation-rule-query name))))
-          (when input-schema
-            (return (values name (apply-rule name input-schema top-level-name tree)))))))))
+    (dolist (name (enabled-transformation-rules) nil)
+      (let ((input-schema (solutions-for-top-level-plan top-level-name
+                                                        (transformation-rule-query name))))
+        (when input-schema
+          (return (values name (apply-rule name input-schema top-level-name tree))))))))
 
 (defun apply-rules-until-none-applies (top-level-name &key (limit 100))
   "Call `apply-rules' on TOP-LEVEL-NAME until no rule applies.  Returns the

@@ -32,10 +32,9 @@ the order they run."
 ;;; records.  Performing its designator as recorded would reuse, run after
 ;;; run, the locations its first run sampled; so it performs a copy whose
 ;;; location designators are new and unresolved, and each run resolves them
-;;; in its own world with its own random state.  The copy is what the node
-;;; records as it runs (exe:perform records the designator it performs), so
-;;; the tree shows what each run did.  Object designators are kept: they
-;;; name the objects, which perception finds anew at every run.
+;;; in its own world with its own random state.  The node records the copy
+;;; as it runs, so the tree shows what each run did.  Object designators are
+;;; kept: they name the objects, which perception finds anew at every run.
 
 (defun renewed-designator (designator)
   "A copy of the action DESIGNATOR, not resolved, whose location designator
@@ -47,9 +46,13 @@ properties are copies too."
                             collect (list key (desig:copy-designator value)))))
 
 (defun perform-anew (designator)
-  "Perform a renewed copy of the action DESIGNATOR (see `renewed-designator')
-as the running perform goal node's designator."
-  (exe:generic-perform (renewed-designator designator)))
+  "Perform a renewed copy of the action DESIGNATOR (see `renewed-designator'),
+recorded as the designator of the running perform goal node."
+  (let ((renewed (renewed-designator designator))
+        (node (cpl:current-task-tree-node)))
+    (when node
+      (setf (cpl:task-tree-node-parameters node) (list renewed)))
+    (exe:generic-perform renewed)))
 
 (defun insert-action-node (designator parent &key before after)
   "Insert into PARENT, just BEFORE or AFTER one of its children, a perform goal

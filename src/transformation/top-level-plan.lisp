@@ -17,6 +17,19 @@ query can be asked at the REPL or in a test."
   `(let ((*top-level-name* ,top-level-name))
      ,@body))
 
+(defun solutions-for-top-level-plan (top-level-name query)
+  "The lazy list of the solutions of QUERY about the top-level plan
+TOP-LEVEL-NAME: each solution is computed with TOP-LEVEL-NAME as the plan
+the predicates top-level-name and top-level-path answer for, also when the
+lazy list is walked after this returns."
+  (labels ((follow (cell)
+             (and cell
+                  (cut:lazy-cons (car cell)
+                                 (with-top-level-plan (top-level-name)
+                                   (follow (cut:lazy-cdr cell)))))))
+    (with-top-level-plan (top-level-name)
+      (follow (prolog:prolog query)))))
+
 (defun recorded-task-tree (top-level-name)
   "The task tree of the top-level plan TOP-LEVEL-NAME, when it has run;
 `no-recorded-task-tree' otherwise."

@@ -5,11 +5,13 @@
 ;;; Applicability (thesis section 3.1.4, task-transporting-with-tray): two
 ;;; transports, not transformed yet, from locations of equal descriptions
 ;;; whose targets lie within the location distance threshold of each other,
-;;; in a plan that does not carry a tray yet (there is one tray); its
-;;; solution is the path of one delivery, the anchor.  The transformation
-;;; asks task-transporting-with-tray-other-deliveries for the deliveries of
-;;; the other transports that fit with the anchor's, and takes the anchor's
-;;; and the earliest others', up to `*carrier-capacity*' in all.
+;;; in a plan that does not carry a tray yet (there is one tray); each
+;;; solution is the path of one delivery, an anchor.  For each anchor the
+;;; transformation asks task-transporting-with-tray-other-deliveries for
+;;; the deliveries of the other transports that fit with the anchor's, and
+;;; takes the anchor with the most (the thesis took the first one, which for
+;;; targets in a row may be one at the end, within reach of a single other):
+;;; its transport and the earliest others', up to `*carrier-capacity*'.
 ;;;
 ;;; The transformation, in the task tree:
 ;;; - each of those deliveries gets a code replacement: it delivers its
@@ -31,11 +33,15 @@
 ;;; perception, where the transports took their objects from (or at
 ;;; `*carrier-search-location*'); no pose of it is in the rule.
 ;;;
-;;; Where the tray goes: turned like the first target, at the place that
-;;; brings the tray's places, taken in order, closest to the targets (least
-;;; squares), on the targets' surface.  The objects then stand on the tray
-;;; within centimetres to a few decimetres of their targets, which the
-;;; scenarios' goal check accepts (its planar tolerance is the threshold).
+;;; Where the tray goes: a tray held by its rim goes down at a table's edge,
+;;; so its target is (a location (carrier-edge-near ?pose) (for ?tray)),
+;;; resolved in each run's world (carrier-placement.lisp): the edge, nearest
+;;; ?pose, of the surface under it, ?pose being where the tray would bring
+;;; its places, taken in order, closest to the targets (least squares),
+;;; turned like the first target.  The objects then stand on the tray a few
+;;; centimetres to decimetres from their targets, which the scenarios' goal
+;;; check accepts: its planar tolerance is the rule's distance threshold,
+;;; and its height tolerance allows for the tray's plate.
 
 (defparameter *carrier-type* :tray
   "The object type of the carrier the tray-rule uses.")
@@ -146,10 +152,9 @@ object designator): a function of the run's delivering designator."
   (lambda (designator)
     (exe:generic-perform (carrier-delivery designator ?carrier))))
 
-(defun carrier-group (top-level-name anchor-path)
-  "The transports the tray-rule takes with the delivery at ANCHOR-PATH, in
-the order they run: the anchor's and the earliest others', at most
-`*carrier-capacity*'."
+(defun carrier-candidates (top-level-name anchor-path)
+  "The transport of the delivery at ANCHOR-PATH and, as a second value, the
+other transports that may share a carrier with it, in the order they run."
   (let* ((anchor (cpl:task-tree-node-parent (schema-node top-level-name anchor-path)))
          (others '()))
     (prolog:do-solutions (bindings '(task-transporting-with-tray-other-deliveries ?anchor ?other)
@@ -157,18 +162,32 @@ the order they run: the anchor's and the earliest others', at most
       (pushnew (cpl:task-tree-node-parent
                 (schema-node top-level-name (first (cut:var-value '?other bindings))))
                others))
+    (values anchor (in-execution-order (remove anchor others)))))
+
+(defun carrier-transports (input-schema top-level-name)
+  "The transports the tray-rule puts on one carrier, in the order they run:
+of the anchors the solutions of INPUT-SCHEMA bind to ?delivering-path, the
+one whose transport has the most others that fit with it (the first such),
+its transport and the earliest of those others, at most `*carrier-capacity*'
+in all."
+  (let ((best-anchor nil)
+        (best-others '()))
+    (dolist (bindings (cut:force-ll input-schema))
+      (multiple-value-bind (anchor others)
+          (carrier-candidates top-level-name (first (cut:var-value '?delivering-path bindings)))
+        (when (or (null best-anchor) (> (length others) (length best-others)))
+          (setf best-anchor anchor
+                best-others others))))
     (in-execution-order
-     (cons anchor (loop for other in (in-execution-order (remove anchor others))
-                        repeat (1- *carrier-capacity*)
-                        collect other)))))
+     (cons best-anchor (loop for other in best-others
+                             repeat (1- *carrier-capacity*)
+                             collect other)))))
 
 (defun tray-rule (input-schema top-level-name)
-  "The tray-rule: with the anchor delivery ?delivering-path of the first
-solution of INPUT-SCHEMA, put the objects of its transport and of up to
-`*carrier-capacity*' - 1 others that fit with it on a tray, in the task tree
-of TOP-LEVEL-NAME (see the file's comment).  Returns the transports."
-  (let* ((anchor-path (first (schema-value '?delivering-path input-schema)))
-         (transports (carrier-group top-level-name anchor-path))
+  "The tray-rule: put the objects of the transports `carrier-transports'
+chooses from the anchors of INPUT-SCHEMA on a tray, in the task tree of
+TOP-LEVEL-NAME (see the file's comment).  Returns those transports."
+  (let* ((transports (carrier-transports input-schema top-level-name))
          (first-transport (first transports))
          (last-transport (first (last transports)))
          (first-designator (task-action-designator first-transport))
@@ -177,14 +196,11 @@ of TOP-LEVEL-NAME (see the file's comment).  Returns the transports."
                             :location (or *carrier-search-location*
                                           (desig:properties
                                            (desig:desig-prop-value first-designator :location)))))
-         (?carrier-target (desig:a location
-                                   (pose (carrier-target-pose
-                                          (mapcar (lambda (transport)
-                                                    (cram-xform.reasoning:task-target-pose transport))
-                                                  transports)
-                                          (mapcar (lambda (transport)
-                                                    (object-type-of (task-action-designator transport)))
-                                                  transports))))))
+         (?near (carrier-target-pose
+                 (mapcar #'cram-xform.reasoning:task-target-pose transports)
+                 (mapcar (lambda (transport) (object-type-of (task-action-designator transport)))
+                         transports)))
+         (?carrier-target (desig:a location (carrier-edge-near ?near) (for ?carrier))))
     (dolist (transport transports)
       (cpl:replace-task-code `(deliver-onto-carrier ?designator ,*carrier-type*)
                              (deliver-onto-carrier ?carrier)
