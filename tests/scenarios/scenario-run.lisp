@@ -22,6 +22,17 @@
             (cpl:task-tree-name (cram-xform.scenarios:scenario-run-task-tree run))))
     (is (not (member 'cram-xform.scenarios:scenario-1 (cpl:top-level-task-tree-names))))))
 
+(defun weak-run-tree (seed)
+  "A weak pointer to the task tree of a run of scenario 1 with two items and SEED."
+  (trivial-garbage:make-weak-pointer
+   (cram-xform.scenarios:scenario-run-task-tree (cram-xform.scenarios:run-scenario 1 :seed seed :items 2))))
+
+(test the-tree-of-a-run-is-garbage-once-the-run-is-dropped
+  (let ((pointers (loop for seed from 1 to 3 collect (weak-run-tree seed))))
+    (sb-ext:gc :full t)
+    ;; One may linger in a stale stack slot; kept trees would all be there.
+    (is (<= (count-if #'trivial-garbage:weak-pointer-value pointers) 1))))
+
 (test a-removed-object-makes-the-run-report-a-failed-fetch
   (let ((run (cram-xform.scenarios:run-scenario
               1 :seed 1 :before-run (lambda (world) (btr:remove-object world :milk-1)))))
