@@ -76,3 +76,25 @@
         (is (< (abs (fridge-door-angle)) 1d-9))
         (is (equal '(:accessing-container :fetching :closing-container :delivering)
                    (mapcar #'first (rest (first (action-outline tree))))))))))
+
+(test with-the-fridge-left-open-both-objects-are-fetched-and-delivered-then-it-is-closed
+  ;; The order the environment rule makes of two transports from the fridge.
+  (with-plan-world (:fridge)
+    (let ((?fridge (desig:an object (type fridge)))
+          (?shelf (desig:a location (on "FridgeShelf") (name "iai_fridge_middle_shelf"))))
+      (with-plan-run (value tree failure)
+          (progn
+            (exe:perform (desig:an action (type accessing-container) (container ?fridge)))
+            (loop for ?type in '(:milk :cup)
+                  for ?target in (list (island-pose :milk -0.9d0 1.5d0) (island-pose :cup -0.9d0 1.8d0))
+                  do (let ((?object (desig:an object (type ?type))))
+                       (exe:perform (desig:an action (type fetching) (object ?object) (location ?shelf)))
+                       (exe:perform (desig:an action (type delivering) (object ?object)
+                                              (target (desig:a location (pose ?target)))))))
+            (exe:perform (desig:an action (type closing-container) (container ?fridge))))
+        (is (null failure))
+        (is (equal '(:accessing-container :fetching :delivering :fetching :delivering :closing-container)
+                   (mapcar #'first (action-outline tree))))
+        (is (< (planar-distance-to :milk-1 (island-pose :milk -0.9d0 1.5d0)) 0.005d0))
+        (is (< (planar-distance-to :cup-1 (island-pose :cup -0.9d0 1.8d0)) 0.005d0))
+        (is (< (abs (fridge-door-angle)) 1d-9))))))
