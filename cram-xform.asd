@@ -257,10 +257,11 @@ extensions, pp-plans)."
   :around-compile cram-xform-strict-compilation
   :depends-on ("alexandria" "bordeaux-threads" "cl-ppcre" "sqlite" "sb-posix"
                "cram-xform/utilities" "cram-xform/transforms"
-               "cram-xform/language")
+               "cram-xform/language" "cram-xform/designators" "cram-xform/robot")
   :pathname "src/evaluation/"
   :serial t
   :components ((:file "package")
+               (:file "metrics")
                (:file "statistics")
                (:file "experiment")
                (:file "run")
@@ -542,6 +543,7 @@ Prolog and rewriting its own plans with transformation rules."
   :serial t
   :components ((:file "package")
                (:file "random-walk-experiment")
+               (:file "metrics")
                (:file "statistics")
                (:file "experiment")
                (:file "run")

@@ -4,6 +4,10 @@
   (:use #:cl)
   (:nicknames)
   (:export
+   ;; metrics
+   #:*error-action-types* #:navigation-distance #:arm-gripper-distance #:gripper-distance
+   #:performed-actions #:action-count #:failed-actions #:error-task-tree-p
+   #:projected-duration #:container-work #:task-tree-metrics
    ;; statistics
    #:statistics-error #:mean #:variance #:standard-deviation #:percent-change
    #:log-gamma #:regularized-incomplete-beta #:student-t-cdf
