@@ -80,6 +80,18 @@
           when (and (> (length line) 6) (string= "VmRSS:" line :end2 6))
             do (return (/ (parse-integer line :start 6 :junk-allowed t) 1024d0)))))
 
+(defun settled-live-object-count ()
+  "The number of live native objects once garbage collection and the
+finalizers it queues (which free what earlier tests dropped) have settled."
+  (let ((previous -1))
+    (dotimes (attempt 50 previous)
+      (sb-ext:gc :full t)
+      (sleep 0.02)
+      (let ((count (cram-xform.ffi:live-object-count)))
+        (when (= count previous)
+          (return count))
+        (setf previous count)))))
+
 (test worlds-of-a-hundred-objects-come-and-go-without-leaking
   (flet ((cycle ()
            (btr:with-new-world (world)
@@ -87,10 +99,8 @@
                (btr:add-object world :box i (at (* 0.3d0 (mod i 10)) (* 0.3d0 (floor i 10)) 0.1d0)
                                :size '(0.2d0 0.2d0 0.2d0) :mass 1)))))
     (cycle)
-    (sb-ext:gc :full t)
-    (let ((objects (cram-xform.ffi:live-object-count))
+    (let ((objects (settled-live-object-count))
           (before (resident-megabytes)))
       (dotimes (i 1000) (cycle))
-      (sb-ext:gc :full t)
-      (is (= objects (cram-xform.ffi:live-object-count)))
+      (is (= objects (settled-live-object-count)))
       (is (< (- (resident-megabytes) before) 50)))))
