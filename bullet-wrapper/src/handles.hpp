@@ -34,6 +34,16 @@ class HandleTable {
  public:
   explicit HandleTable(HandleKind kind) : kind_(kind) {}
 
+  // Tables are globals that live until the process exits.  The objects still in
+  // one then are left to the operating system: destroying them from a static
+  // destructor, after libraries such as Mesa have torn themselves down, crashes.
+  ~HandleTable() {
+    for (Slot &slot : slots_) static_cast<void>(slot.object.release());
+  }
+
+  HandleTable(const HandleTable &) = delete;
+  HandleTable &operator=(const HandleTable &) = delete;
+
   cxb_handle insert(std::unique_ptr<T> object) {
     std::lock_guard<std::mutex> lock(mutex_);
     uint32_t index;

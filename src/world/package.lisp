@@ -17,7 +17,7 @@
    ;; world.lisp
    #:*current-bullet-world* #:bt-reasoning-world #:physics-world #:make-world #:destroy-world
    #:with-current-bullet-world #:with-new-world #:objects #:object #:find-object
-   #:body-owner #:world-gravity #:live-worlds #:destroy-live-worlds
+   #:body-owner #:world-gravity #:live-worlds
    ;; shapes.lisp
    #:clear-shapes
    ;; objects.lisp

@@ -52,15 +52,6 @@ side is freed by `destroy-world' or, failing that, when it becomes garbage."
   "The worlds made and not destroyed yet (and not garbage)."
   (loop for world being the hash-keys of *live-worlds* collect world))
 
-(defun destroy-live-worlds ()
-  "Destroy every world not destroyed yet.  Run when the process exits: the
-native library's handle tables are freed after the C runtime has begun to
-shut down, and an off-screen renderer freed then takes the process down."
-  (mapc #'destroy-world (live-worlds))
-  (values))
-
-(pushnew 'destroy-live-worlds sb-ext:*exit-hooks*)
-
 (defmacro with-current-bullet-world (world &body body)
   "Run BODY with `*current-bullet-world*' bound to WORLD."
   `(let ((*current-bullet-world* ,world))

@@ -64,9 +64,29 @@
   (let ((world (btr:make-world)))
     (is (member world (btr:live-worlds)))
     (btr:destroy-world world)
-    (is (not (member world (btr:live-worlds))))
-    ;; The process destroys the worlds still alive when it exits.
-    (is (member 'btr:destroy-live-worlds sb-ext:*exit-hooks*))))
+    (is (not (member world (btr:live-worlds))))))
+
+(test a-process-exiting-with-live-worlds-and-renderers-exits-cleanly
+  (let ((setup (format nil "(load ~s)"
+                       (namestring (cram-xform.tests:project-file "tools/setup.lisp"))))
+        (load "(progn (cl-user::load-dependencies) (asdf:load-system \"cram-xform/world\"))")
+        (worlds "(progn
+ (defvar cl-user::*worlds*
+   (loop repeat 3 collect
+     (let ((world (btr:make-world)))
+       (btr:add-object world :box :box (cl-tf:make-pose (cl-tf:make-3d-vector 2 0 0)
+                                                        (cl-tf:make-identity-rotation))
+                       :size '(0.2 0.2 0.2) :mass 0)
+       (btr:render-camera-view world (cl-tf:make-identity-pose))
+       world)))
+ (format t \"rendered~%\"))"))
+    (multiple-value-bind (output error-output status)
+        (uiop:run-program (list "sbcl" "--noinform" "--non-interactive" "--no-userinit"
+                                "--eval" setup "--eval" load "--eval" worlds)
+                          :output :string :error-output :string :ignore-error-status t)
+      (is (search "rendered" output))
+      (is (not (search "CORRUPTION" (concatenate 'string output error-output))))
+      (is (zerop status)))))
 
 (test gravity-can-be-given
   (btr:with-new-world (world :gravity '(0 0 -1))
