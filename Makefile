@@ -39,7 +39,7 @@ WORKERS ?= 2
 OUT ?= results
 SHARD ?=
 
-.PHONY: all deps build native library lisp test run eval bench bench-programs clean
+.PHONY: all deps build native library lisp test run eval merge bench bench-programs clean
 
 all: build
 
@@ -83,12 +83,18 @@ test: native
 	LAYER='$(LAYER)' $(SBCL) --load tools/test.lisp
 
 run: build
-	$(SBCL) --load tools/run.lisp
+	SAMPLES='$(SAMPLES)' SEED='$(SEED)' WORKERS='$(WORKERS)' OUT='$(OUT)' SHARD='$(SHARD)' \
+	  $(SBCL) --load tools/run.lisp
 
 eval: build
 	SCENARIO='$(SCENARIO)' ITEMS='$(ITEMS)' RULES='$(RULES)' SAMPLES='$(SAMPLES)' \
 	SEED='$(SEED)' WORKERS='$(WORKERS)' OUT='$(OUT)' SHARD='$(SHARD)' \
 	  $(SBCL) --load tools/eval.lisp
+
+# make merge FROM="dir-1 dir-2" OUT=dir: the runs of evaluations made apart
+# (the shards of one) combined in OUT, with their reports.
+merge: build
+	FROM='$(FROM)' OUT='$(OUT)' $(SBCL) --load tools/merge.lisp
 
 bench: build
 	@$(MAKE) --no-print-directory bench-programs

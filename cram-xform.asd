@@ -257,7 +257,8 @@ extensions, pp-plans)."
   :around-compile cram-xform-strict-compilation
   :depends-on ("alexandria" "bordeaux-threads" "cl-ppcre" "sqlite" "sb-posix"
                "cram-xform/utilities" "cram-xform/transforms"
-               "cram-xform/language" "cram-xform/designators" "cram-xform/robot")
+               "cram-xform/language" "cram-xform/designators" "cram-xform/robot"
+               "cram-xform/transformation" "cram-xform/scenarios")
   :pathname "src/evaluation/"
   :serial t
   :components ((:file "package")
@@ -278,7 +279,9 @@ extensions, pp-plans)."
                (:file "progress")
                (:file "runner")
                (:file "memory-profile")
-               (:file "run-options")))
+               (:file "run-options")
+               (:file "scenario-experiment")
+               (:file "thesis-experiments")))
 
 (defsystem "cram-xform/scenarios"
   :description "The thesis' scenarios 1 to 3 and the experiments built on them."

@@ -39,5 +39,17 @@
    #:variant-summary-error-percent #:variant-statistic #:variant-comparison
    #:summarize-experiment #:write-samples-csv #:write-summary-json #:write-markdown-report
    #:print-report-table #:plot-error #:write-box-plots #:write-reports
+   #:write-experiments-reports #:write-experiments-samples-csv
+   #:stored-experiment-names #:stored-variants
    ;; thesis comparison
-   #:*thesis-results* #:thesis-table #:thesis-comparison-rows #:write-thesis-comparison))
+   #:*thesis-results* #:thesis-table #:thesis-comparison-rows #:write-thesis-comparison
+   ;; scenario experiments
+   #:*recording-attempts* #:*rule-application-limit* #:*original-variant*
+   #:find-rule #:parse-rules #:variant-name #:variant-rules #:scenario-experiment-name
+   #:default-samples #:scenario-run-metrics #:record-original-run #:transform-recorded-run
+   #:transformed-plan #:scenario-experiment
+   ;; the thesis' experiments
+   #:*thesis-experiments* #:*thesis-tables-by-variant* #:thesis-experiments
+   #:thesis-comparisons #:write-thesis-comparison-reports #:evaluate
+   #:run-thesis-experiments #:stored-scenario-experiments #:merge-evaluations
+   #:scenario-options-from-environment #:merge-sources-from-environment))

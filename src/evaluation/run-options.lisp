@@ -33,3 +33,21 @@ property list: :out (OUT, a directory pathname; by default OUT), :workers
           :shard shard
           :samples (environment-integer "SAMPLES" 1)
           :seed (or (environment-integer "SEED" 0) seed))))
+
+(defun scenario-options-from-environment ()
+  "The experiment's options as `make eval' passes them in the environment, as
+a property list: :scenario (SCENARIO, default 1), :items (ITEMS, default 4)
+and :rules (RULES, a string of rule names separated by commas, spaces or `+',
+or NIL when unset).  A malformed value is an `experiment-error' naming its
+variable."
+  (list :scenario (or (environment-integer "SCENARIO" 1) 1)
+        :items (or (environment-integer "ITEMS" 1) 4)
+        :rules (environment-value "RULES")))
+
+(defun merge-sources-from-environment ()
+  "The directories `make merge' combines: FROM, separated by spaces or
+commas; an `experiment-error' when FROM is unset."
+  (let ((from (environment-value "FROM")))
+    (unless from
+      (experiment-error "FROM is unset: name the directories to merge, FROM=\"dir-1 dir-2\"."))
+    (remove "" (cl-ppcre:split "[,\\s]+" from) :test #'string=)))

@@ -142,6 +142,21 @@ given) STORE holds."
         (sqlite:execute-single (store-connection store)
                                "SELECT count(*) FROM runs WHERE experiment = ?" experiment))))
 
+(defun stored-experiment-names (store)
+  "The names of the experiments STORE holds runs of, sorted."
+  (bt:with-lock-held ((run-store-lock store))
+    (mapcar #'first (sqlite:execute-to-list
+                     (store-connection store)
+                     "SELECT DISTINCT experiment FROM runs ORDER BY experiment"))))
+
+(defun stored-variants (store experiment)
+  "The variants of the experiment named EXPERIMENT that STORE holds runs of, sorted."
+  (bt:with-lock-held ((run-store-lock store))
+    (mapcar #'first (sqlite:execute-to-list
+                     (store-connection store)
+                     "SELECT DISTINCT variant FROM runs WHERE experiment = ? ORDER BY variant"
+                     experiment))))
+
 (defun stored-runs (store experiment &key variants seeds)
   "The runs of the experiment named EXPERIMENT in STORE, with their metrics,
 ordered by variant (in the order of VARIANTS when given, else by name) and then

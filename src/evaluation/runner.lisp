@@ -217,35 +217,53 @@ by an earlier, interrupted call are not run again.  ON-EVENT is as for
                                                                shard))))
                 ran)))))
 
+(defun experiment-directory (experiment out)
+  "The directory OUT/<name>/ of EXPERIMENT's reports among several."
+  (merge-pathnames (make-pathname :directory (list :relative (experiment-name experiment))) out))
+
+(defun write-experiments-reports (experiments store out &key shard
+                                                            (report-stream *standard-output*))
+  "Write the reports of each of EXPERIMENTS, from their runs in STORE (those of
+the seeds of SHARD), into OUT/<name>/, and the reports covering them all into
+OUT: report.md, summary.json and samples.csv (with a first column naming the
+experiment); print their tables on REPORT-STREAM (NIL: none).  Returns the
+summaries."
+  (let* ((out (uiop:ensure-directory-pathname out))
+         (summaries (loop for experiment in experiments
+                          collect (write-reports experiment store
+                                                 (experiment-directory experiment out)
+                                                 :shard shard :stream nil))))
+    (write-summary-json summaries (merge-pathnames "summary.json" out))
+    (write-markdown-report summaries (merge-pathnames "report.md" out))
+    (write-experiments-samples-csv
+     (loop for experiment in experiments
+           collect (cons (experiment-name experiment)
+                         (stored-runs store (experiment-name experiment)
+                                      :variants (experiment-variants experiment)
+                                      :seeds (shard-seeds (experiment-seeds experiment) shard))))
+     (merge-pathnames "samples.csv" out))
+    (when report-stream
+      (dolist (summary summaries)
+        (print-report-table summary report-stream)))
+    summaries))
+
 (defun run-experiments (experiments &key (out #p"results/") (workers 2) shard
                                          (progress-stream *error-output*) on-event
                                          (report-stream *standard-output*))
   "Run EXPERIMENTS (distinct names) one after the other as `run-experiment'
 does, all into the one store OUT/runs.sqlite, and write each one's reports into
-OUT/<name>/; then OUT/report.md and OUT/summary.json cover them all, and their
-tables are printed on REPORT-STREAM.  Returns the summaries."
+OUT/<name>/; then OUT/report.md, OUT/summary.json and OUT/samples.csv cover
+them all, and their tables are printed on REPORT-STREAM.  Returns the
+summaries."
   (let ((out (uiop:ensure-directory-pathname out))
         (names (mapcar #'experiment-name experiments)))
     (unless (= (length names) (length (remove-duplicates names :test #'string=)))
       (experiment-error "run-experiments: the experiment names ~s are not distinct." names))
     (ensure-directories-exist out)
     (with-run-store (store (run-store-file out))
-      (let ((summaries
-              (loop for experiment in experiments
-                    do (run-missing-samples experiment store :workers workers :shard shard
-                                                             :out out
-                                                             :progress-stream progress-stream
-                                                             :on-event on-event)
-                    collect (write-reports experiment store
-                                           (merge-pathnames
-                                            (make-pathname :directory
-                                                           (list :relative
-                                                                 (experiment-name experiment)))
-                                            out)
-                                           :shard shard :stream nil))))
-        (write-summary-json summaries (merge-pathnames "summary.json" out))
-        (write-markdown-report summaries (merge-pathnames "report.md" out))
-        (when report-stream
-          (dolist (summary summaries)
-            (print-report-table summary report-stream)))
-        summaries))))
+      (dolist (experiment experiments)
+        (run-missing-samples experiment store :workers workers :shard shard :out out
+                                              :progress-stream progress-stream
+                                              :on-event on-event))
+      (write-experiments-reports experiments store out :shard shard
+                                                       :report-stream report-stream))))

@@ -40,3 +40,17 @@ header `*samples-csv-columns*'.  Returns PATH."
     (dolist (run runs)
       (format stream "~{~a~^,~}~%" (mapcar #'csv-field (run-csv-fields run)))))
   path)
+
+(defun write-experiments-samples-csv (experiment-runs path)
+  "Write the runs of several experiments to the CSV file PATH: EXPERIMENT-RUNS
+is a list of (experiment-name . runs), written in order, one line per run
+under the header `*samples-csv-columns*' with a first column, experiment.
+Returns PATH."
+  (with-open-file (stream path :direction :output :if-exists :supersede
+                               :external-format :utf-8)
+    (format stream "experiment,~{~a~^,~}~%" *samples-csv-columns*)
+    (loop for (name . runs) in experiment-runs
+          do (dolist (run runs)
+               (format stream "~{~a~^,~}~%"
+                       (mapcar #'csv-field (cons name (run-csv-fields run)))))))
+  path)

@@ -15,7 +15,8 @@
     (:actions "actions" "Actions" "")
     (:error "error" "Error" "")
     (:duration "duration" "Projected duration" "s")
-    (:container-work "container_work" "Container work" ""))
+    (:container-work "container_work" "Container work" "")
+    (:goal-reached "goal_reached" "Goals reached" ""))
   "The metrics the reports know, as (key column label unit): the key the sample
 function returns, the column of samples.csv, a label and a unit for plots.")
 
