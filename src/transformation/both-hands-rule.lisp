@@ -5,10 +5,13 @@
 ;;; Applicability and input schema (thesis section 3.1.4): two transports
 ;;; of the plan, neither transformed yet, that take their objects from
 ;;; locations of equal descriptions.  Beyond the thesis' predicate, the
-;;; first must run before the second and no other fetching may run between
-;;; them, since that fetching would need the gripper the first object is
-;;; held in.  The first solution is used; the schema holds the paths of the
-;;; two transports and of their deliveries.
+;;; second must be the transport that runs next after the first, and no
+;;; other fetching may run between them, since that fetching would need the
+;;; gripper the first object is held in.  So each transport has one
+;;; candidate partner, found in the tree's index, and the query costs a
+;;; few steps per transport, however long the plan.  The first solution is
+;;; used; the schema holds the paths of the two transports and of their
+;;; deliveries.
 ;;;
 ;;; The transformation is a structural edit: the first transport's delivery
 ;;; moves into the second transport, right after the second's delivery.  So
@@ -26,14 +29,12 @@
     (top-level-path ?path)
     (task-transporting-action ?top-level-name ?path ?first-task ?_)
     (without-transformation ?first-task)
-    (task-location-description-equal ?first-task ?second-task)
+    (task-next-action ?first-task :transporting ?second-task)
     (task-transporting-action ?top-level-name ?path ?second-task ?_)
-    (not (== ?first-task ?second-task))
-    (task-precedes ?first-task ?second-task)
+    (task-location-description-equal ?first-task ?second-task)
     (without-transformation ?second-task)
-    (not (and (task-fetching-action ?top-level-name ?path ?between ?_)
-              (task-precedes ?first-task ?between)
-              (task-precedes ?between ?second-task)))
+    (task-next-action ?first-task :fetching ?next-fetching)
+    (subtask+ ?second-task ?next-fetching)
     (subtask ?first-task ?first-delivering)
     (task-type ?first-delivering :delivering)
     (subtask ?second-task ?second-delivering)

@@ -62,6 +62,29 @@ children, which are in the order they run.  Both must be bound."
          (and tree (eq tree (cpl:task-tree-node-root later))))
        (eq (branch-order task later) :before)))
 
+(defun next-action-of-type (task type)
+  "The first action node of TYPE that runs after TASK and its subtree, or
+NIL.  The tree's index lists the actions of a type in tree order, which is
+the order they run in: those that come after TASK's subtree are the end of
+that list, so a binary search finds the first of them."
+  (let* ((tree (cpl:task-tree-node-root task))
+         (candidates (and tree (cram-xform.reasoning:tasks-of-type tree type)))
+         (low 0)
+         (high (length candidates)))
+    (loop while (< low high)
+          do (let ((middle (floor (+ low high) 2)))
+               (if (eq (branch-order task (aref candidates middle)) :before)
+                   (setf high middle)
+                   (setf low (1+ middle)))))
+    (and candidates (< low (length candidates)) (aref candidates low))))
+
+(prolog:def-prolog-primitive task-next-action (task type next)
+  "NEXT is the first action of TYPE (a keyword such as :fetching) that runs
+after TASK and everything below it.  TASK and TYPE must be bound."
+  (and (node-p task) (not (cpl:task-tree-p task)) (keywordp type)
+       (let ((found (next-action-of-type task type)))
+         (and found (prolog:unify-terms next found)))))
+
 (defun designator-property-description (node key)
   "The description of the value of the property KEY of the designator NODE
 performed: the value's properties when it is a designator, else the value;

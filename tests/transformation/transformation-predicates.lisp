@@ -62,6 +62,27 @@
         (is-true (holds-p '(task-precedes ?a ?b) '?a second-fetch '?b first-delivery)
                  "a moved node runs at its new place")))))
 
+(defun next-action (task type)
+  "The value of ?next in (task-next-action TASK TYPE ?next), or NIL."
+  (let ((solution (cut:lazy-car (prolog:prolog '(task-next-action ?task ?type ?next)
+                                               `((?task . ,task) (?type . ,type))))))
+    (and solution (cut:var-value '?next solution))))
+
+(test task-next-action-is-the-first-action-of-a-type-after-a-task-s-subtree
+  (with-fixture-plan (fixture-transports *four-transports*)
+    (destructuring-bind (first second third fourth) (fixture-transport-nodes)
+      (is (eq second (next-action first :transporting)))
+      (is (eq (first (cpl:task-tree-node-children second)) (next-action first :fetching))
+          "not the fetch below the task itself")
+      (is (null (next-action (plan-node 'fixture-transports) :fetching))
+          "the plan's node holds every action: none comes after it")
+      (is (eq fourth (next-action third :transporting)))
+      (is (null (next-action fourth :transporting)))
+      (is (null (next-action (first (cpl:task-tree-node-children first)) :noting)))
+      (cpl:move-task-node first (plan-node 'fixture-transports) :after third)
+      (is (eq first (next-action third :transporting)) "a moved transport runs at its new place")
+      (is (eq fourth (next-action first :transporting))))))
+
 (test task-property-description-equal-compares-a-property-s-description
   (with-fixture-plan (fixture-transports '((:cup :sink 0 0) (:milk :sink 1 1) (:bowl :stove 0 0)))
     (destructuring-bind (cup milk bowl) (fixture-transport-nodes)
