@@ -563,7 +563,9 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "progress")
                (:file "runner")
                (:file "memory-profile")
-               (:file "run-options")))
+               (:file "run-options")
+               (:file "scenario-experiment")
+               (:file "thesis-experiments")))
 
 (defsystem "cram-xform/tests/scenarios"
   :description "Tests of the scenarios layer."
