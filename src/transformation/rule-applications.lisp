@@ -77,8 +77,8 @@ replacement, placed, moved or removed it, or gave it or took from it a child."
 
 (defun call-recording-changes (tree rule-name top-level-name function)
   "Call FUNCTION, the transformation of RULE-NAME applied to TREE, the task
-tree of TOP-LEVEL-NAME; return the nodes it changed, in order.  Starting a
-run of the plan meanwhile signals `rule-ran-plan'."
+tree of TOP-LEVEL-NAME; return the nodes it changed, in order.  Running the
+plan or one of its nodes meanwhile signals `rule-ran-plan'."
   (let ((changed '()))
     (flet ((note (node)
              (when node
@@ -91,7 +91,12 @@ run of the plan meanwhile signals `rule-ran-plan'."
                 (note node)
                 (note (cpl:task-tree-node-parent node)))
                (:node-moved (note (cpl:task-tree-node-parent node)))
-               (:run-started (error 'rule-ran-plan :rule rule-name :top-level-name top-level-name))))
+               (:run-started (error 'rule-ran-plan :rule rule-name :top-level-name top-level-name))
+               (:status-changed
+                ;; Running a node on its own (cpl:execute-task-tree-node)
+                ;; starts no run of the tree, but its nodes start running.
+                (when (eq (cpl:task-tree-node-status node) :running)
+                  (error 'rule-ran-plan :rule rule-name :top-level-name top-level-name)))))
            tree)
         (funcall function)))
     (nreverse changed)))

@@ -33,7 +33,10 @@
     (let ((condition (handler-case (progn (plt:apply-rules 'fixture-notes) nil)
                        (plt:rule-ran-plan (condition) condition))))
       (is (typep condition 'plt:rule-ran-plan))
-      (is (search "RUNNING-RULE" (princ-to-string condition))))))
+      (is (search "RUNNING-RULE" (princ-to-string condition)))))
+  (with-fixture-plan (fixture-notes '(:a))
+    (plt:register-transformation-rule node-running-rule '(true))
+    (signals plt:rule-ran-plan (plt:apply-rules 'fixture-notes))))
 
 (test apply-rules-is-called-again-until-nothing-applies
   (with-fixture-plan (fixture-notes '(:a :b :c :d))

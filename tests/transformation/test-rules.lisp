@@ -55,6 +55,11 @@
   (declare (ignore input-schema))
   (funcall top-level-name '(:again)))
 
+(defun node-running-rule (input-schema top-level-name)
+  "Run the first node of the plan TOP-LEVEL-NAME on its own, which a rule must not do either."
+  (declare (ignore input-schema))
+  (cpl:execute-task-tree-node (first (cpl:task-tree-node-children (plan-node top-level-name)))))
+
 (defun register-swap-notes-rule ()
   "Register swap-notes-rule through the public macro."
   (plt:register-transformation-rule swap-notes-rule '(consecutive-notes ?first ?second)))

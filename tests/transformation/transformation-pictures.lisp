@@ -39,6 +39,18 @@
           (is (search "<svg" (file-text (second pathnames)))))))
     (is (equal rules (plt:transformation-rules)) "the registry is as it was"))))
 
+(test pictures-are-cut-at-a-depth-below-the-plan-or-show-the-whole-tree
+  (with-fixture-plan (fixture-transports *four-transports*)
+    (cram-xform.tests:with-temporary-directory (directory)
+      (let ((cut (first (nth-value 1 (plt:save-transformation-pictures 'fixture-transports directory
+                                                                       :prefix "cut" :depth 1))))
+            (whole (first (nth-value 1 (plt:save-transformation-pictures 'fixture-transports directory
+                                                                         :prefix "whole" :depth nil)))))
+        (is (search "2 nodes below" (file-text cut)) "a transport holds a fetch and a delivery")
+        (is (null (search "fetching" (file-text cut))))
+        (is (search "fetching" (file-text whole)))
+        (is (null (search "nodes below" (file-text whole))))))))
+
 (test pictures-of-a-plan-that-has-not-run-are-refused
   (cpl:with-fresh-task-trees ()
     (cram-xform.tests:with-temporary-directory (directory)
