@@ -45,14 +45,13 @@
     (task-full-path ?second-delivering ?second-delivering-path)))
 
 (defun both-hands-rule (input-schema top-level-name)
-  "The both-hands-rule: with the first solution of INPUT-SCHEMA, a binding
-set of ?first-transport and ?second-transport, each (transport-path
-delivering-path), move the first transport's delivery into the second
+  "The both-hands-rule: with the first solution of INPUT-SCHEMA, binding the
+two arguments of task-transporting-siblings to (transport-path
+delivering-path) each, move the first transport's delivery into the second
 transport, after its own delivery, in the task tree of TOP-LEVEL-NAME.
 Returns the moved node."
   (destructuring-bind ((first-path first-delivering-path) (second-path second-delivering-path))
-      (list (schema-value '?first-transport input-schema)
-            (schema-value '?second-transport input-schema))
+      (query-arguments 'both-hands-rule (cut:lazy-car input-schema))
     (declare (ignore first-path))
     (let ((first-delivering (schema-node top-level-name first-delivering-path))
           (second-transport (schema-node top-level-name second-path))

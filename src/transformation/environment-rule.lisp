@@ -38,15 +38,15 @@
     (task-full-path ?closing ?closing-path)))
 
 (defun environment-rule (input-schema top-level-name)
-  "The environment-rule: of the solutions of INPUT-SCHEMA, binding sets of
-?transport, ?accessing and ?closing paths, take those whose container is the
+  "The environment-rule: of the solutions of INPUT-SCHEMA, which give the
+paths of a transport, its accessing and its closing (the arguments of
+task-transporting-from-container), take those whose container is the
 first one's and, in the order they run, remove the closing of the first, the
 accessing of the last and both of those in between from the task tree of
 TOP-LEVEL-NAME.  Returns the removed nodes."
   (let* ((solutions (mapcar (lambda (bindings)
-                              (mapcar (lambda (variable)
-                                        (schema-node top-level-name (cut:var-value variable bindings)))
-                                      '(?transport ?accessing ?closing)))
+                              (mapcar (lambda (path) (schema-node top-level-name path))
+                                      (query-arguments 'environment-rule bindings)))
                             (cut:force-ll input-schema)))
          (container (designator-property-description (first (first solutions)) :container))
          (group (remove-duplicates

@@ -10,9 +10,14 @@ top-level plan TOP-LEVEL-NAME; an error naming the path when there is none."
         (error "The task tree of ~s has no node at the path ~s of the input schema."
                top-level-name path))))
 
-(defun schema-value (variable input-schema)
-  "The value of VARIABLE in the first solution of INPUT-SCHEMA."
-  (cut:var-value variable (cut:lazy-car input-schema)))
+(defun query-arguments (rule-name bindings)
+  "The arguments of the registered query of the rule RULE-NAME, a goal, with
+the values BINDINGS (a solution of it) gives their variables.  The three
+rules read their input schemas this way, by position, so that their queries
+may be registered again with variables of any name, in any package (as
+DESIGN.md writes (task-transporting-siblings ?first ?second))."
+  (let ((query (transformation-rule-query rule-name)))
+    (cut:substitute-vars (rest query) bindings)))
 
 (defun in-execution-order (nodes)
   "NODES, a list of nodes of one tree none of which holds another, sorted in

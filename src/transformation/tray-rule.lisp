@@ -166,7 +166,8 @@ other transports that may share a carrier with it, in the order they run."
 
 (defun carrier-transports (input-schema top-level-name)
   "The transports the tray-rule puts on one carrier, in the order they run:
-of the anchors the solutions of INPUT-SCHEMA bind to ?delivering-path, the
+of the anchors the solutions of INPUT-SCHEMA give (the delivery paths of
+task-transporting-with-tray), the
 one whose transport has the most others that fit with it (the first such),
 its transport and the earliest of those others, at most `*carrier-capacity*'
 in all."
@@ -174,7 +175,7 @@ in all."
         (best-others '()))
     (dolist (bindings (cut:force-ll input-schema))
       (multiple-value-bind (anchor others)
-          (carrier-candidates top-level-name (first (cut:var-value '?delivering-path bindings)))
+          (carrier-candidates top-level-name (first (first (query-arguments 'tray-rule bindings))))
         (when (or (null best-anchor) (> (length others) (length best-others)))
           (setf best-anchor anchor
                 best-others others))))

@@ -48,6 +48,14 @@ NIL when it does not apply."
                  (:fetch :milk) (:fetch :cup) (:deliver :cup) (:deliver :milk))
                (performed 'fixture-transports *four-transports*)))))
 
+(test the-rule-registered-again-as-design-md-writes-it-reads-its-schema-by-position
+  (with-fixture-plan (fixture-transports (subseq *four-transports* 0 2))
+    (plt:with-rule-registry (:only '(plt:both-hands-rule))
+      (plt:register-transformation-rule plt:both-hands-rule '(task-transporting-siblings ?first ?second))
+      (is (eq 'plt:both-hands-rule (plt:apply-rules 'fixture-transports))))
+    (is (equal '((:fetch :spoon) (:fetch :breakfast-cereal) (:deliver :breakfast-cereal) (:deliver :spoon))
+               (performed 'fixture-transports (subseq *four-transports* 0 2))))))
+
 ;;; Scenarios.
 
 (test on-recorded-scenario-1-the-schema-pairs-its-first-two-transports
