@@ -137,3 +137,22 @@
                    (:fetching :tray) (:delivering :tray))
                  (subseq (step-sequence (run-top-node transformed) '(:fetching :delivering :searching))
                          0 7))))))
+
+(test scenario-1-with-a-tray-transformed-carries-its-three-objects-on-the-tray-and-reaches-its-goal
+  (let* ((scenario (scenario-1-with-tray))
+         (run (cram-xform.scenarios:run-scenario scenario :seed 1)))
+    (is-true (run-passed-p run))
+    (with-recorded-plan (plan run)
+      (plt:with-rule-registry (:only '(plt:tray-rule))
+        (is (= 1 (length (plt:apply-rules-until-none-applies plan))))))
+    (let ((transformed (run-transformed run)))
+      (is-true (run-passed-p transformed) "~a ~a" (cram-xform.scenarios:scenario-run-goal-check transformed)
+               (cram-xform.scenarios:scenario-run-failure transformed))
+      (is (equal '((:fetching :breakfast-cereal) (:searching :tray) (:delivering :breakfast-cereal)
+                   (:fetching :milk) (:delivering :milk) (:fetching :cup) (:delivering :cup)
+                   (:fetching :tray) (:delivering :tray))
+                 (step-sequence (run-top-node transformed) '(:fetching :delivering :searching))))
+      (dolist (result (cram-xform.scenarios:goal-check-results
+                       (cram-xform.scenarios:scenario-run-goal-check transformed)))
+        (is (< 0.005d0 (cram-xform.scenarios:object-goal-result-height-error result) 0.05d0)
+            "~a stands on the tray, not on the island" (cram-xform.scenarios:object-goal-result-object result))))))
