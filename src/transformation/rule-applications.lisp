@@ -1,4 +1,4 @@
-;;;; What the rules did: a record of each rule application (rule, plan, input schema, changed nodes), per task tree.
+;;;; What the rules did: a record of each rule application (rule, plan, input schema, changed nodes), per task tree, in Lisp and as the predicate rule-applied.
 
 (in-package #:cram-xform.transformation)
 
@@ -112,3 +112,16 @@ INPUT-SCHEMA, changed the nodes CHANGED.  Returns the record."
       (dolist (node changed)
         (setf (gethash node (tree-transformations-changed transformations)) t)))
     application))
+
+(prolog:def-prolog-primitive rule-applied (top-level rule task)
+  "The rule RULE, applied to the current task tree of the top-level plan
+TOP-LEVEL (which must be bound), changed the node TASK; one solution per
+application and changed node, oldest first."
+  (and (cram-xform.reasoning:find-task-tree top-level)
+       (prolog:list-solutions
+        (loop for application in (rule-applications top-level)
+              append (loop for node in (rule-application-changed-nodes application)
+                           collect (cons (rule-application-rule application) node)))
+        (lambda (entry)
+          (and (prolog:unify-terms rule (car entry))
+               (prolog:unify-terms task (cdr entry)))))))

@@ -43,3 +43,17 @@
       (is-false (plt:transformed-task-p second))
       (is-false (plt:transformed-task-p third))
       (is-true (plt:transformed-task-p (plan-node 'fixture-notes))))))
+
+(test the-prolog-predicate-rule-applied-answers-which-rule-changed-which-node
+  (with-fixture-plan (fixture-notes '(:a :b))
+    (register-shout-notes-rule)
+    (plt:apply-rules-until-none-applies 'fixture-notes)
+    (let ((notes (cpl:task-tree-node-children (plan-node 'fixture-notes))))
+      (is (equal (list (list 'shout-notes-rule (first notes)) (list 'shout-notes-rule (second notes)))
+                 (mapcar (lambda (bindings)
+                           (list (cut:var-value '?rule bindings) (cut:var-value '?task bindings)))
+                         (cut:force-ll (prolog:prolog '(rule-applied fixture-notes ?rule ?task))))))
+      (is-true (prolog:prolog '(rule-applied fixture-notes shout-notes-rule ?task)
+                              `((?task . ,(second notes)))))
+      (is (null (prolog:prolog '(rule-applied fixture-notes swap-notes-rule ?task))))
+      (is (null (prolog:prolog '(rule-applied fixture-transports ?rule ?task)))))))
