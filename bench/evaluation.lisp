@@ -3,8 +3,8 @@
 ;;;; The runner's figures use the random-walk experiment of the evaluation
 ;;;; tests (a worker process must be able to load the system that defines an
 ;;;; experiment), whose samples take well under a millisecond: what they
-;;;; measure is the runner itself.  The figures of `make run' itself belong to
-;;;; the scenarios' benchmarks.
+;;;; measure is the runner itself.  The figures of `make run' itself are in
+;;;; bench/evaluation-scenarios.lisp.
 
 (defpackage #:cram-xform.evaluation.bench
   (:use #:cl #:cram-xform.bench))
