@@ -29,7 +29,8 @@ task tree is TREE, and record what it changed.  Returns the record."
 
 (defun apply-rules (top-level-name)
   "Apply one transformation rule to the recorded task tree of the top-level
-plan TOP-LEVEL-NAME: prove the query of each enabled rule in priority order
+plan TOP-LEVEL-NAME (or to the task tree TOP-LEVEL-NAME itself, such as a
+scenario run's, which need not be registered): prove the query of each enabled rule in priority order
 against it, and call the transformation of the first that has a solution on
 the lazy list of its solutions (the input schema).  The rule changes the tree
 by code replacements and structural edits; the plan is not run: its next run

@@ -82,11 +82,19 @@ DIRECTORY; returns the two pathnames."
         (error "dot could not draw ~a into ~a (exit status ~d): ~a" dot svg status error-output)))
     (list dot svg)))
 
+(defun plan-file-name (top-level-name)
+  "The name of the files of the plan TOP-LEVEL-NAME (or of a task tree), in lower case."
+  (string-downcase (let ((name (if (cpl:task-tree-p top-level-name)
+                                   (cpl:task-tree-name top-level-name)
+                                   top-level-name)))
+                     (if name (symbol-name name) "task-tree"))))
+
 (defun save-transformation-pictures (top-level-name directory
-                                     &key (prefix (string-downcase (symbol-name top-level-name)))
+                                     &key (prefix (plan-file-name top-level-name))
                                           (rules nil rules-p) run-transformed
                                           (depth *picture-depth*))
-  "Draw the recorded task tree of the top-level plan TOP-LEVEL-NAME into
+  "Draw the recorded task tree of the top-level plan TOP-LEVEL-NAME (or the
+task tree TOP-LEVEL-NAME) into
 DIRECTORY (made when missing) as PREFIX-before.dot and .svg; apply rules to
 it until none applies (the enabled ones, or only RULES, a list of rule names
 in order of priority) and draw it again as PREFIX-transformed, where moved

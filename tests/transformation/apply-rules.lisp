@@ -110,3 +110,15 @@
       (when condition
         (is (eq 'fixture-notes (plt:no-recorded-task-tree-top-level-name condition)))))
     (signals plt:no-recorded-task-tree (plt:rule-input-schema 'plt:both-hands-rule 'fixture-notes))))
+
+(test rules-apply-to-a-task-tree-given-itself
+  (let ((tree (cpl:with-fresh-task-trees ()
+                (performed 'fixture-notes '(:a :b))
+                (tree-of 'fixture-notes))))
+    (plt:with-rule-registry (:only '())
+      (register-swap-notes-rule)
+      (is (eq 'swap-notes-rule (plt:apply-rules tree)))
+      (is (= 1 (length (plt:rule-applications tree)))))
+    (cpl:with-fresh-task-trees ()
+      (cpl:register-top-level-task-tree 'fixture-notes tree)
+      (is (equal '((:note :b) (:note :a)) (performed 'fixture-notes '(:a :b)))))))

@@ -118,8 +118,8 @@ performed), in order, as (type object-type)."
                        collect (list (desig:desig-prop-value designator :type) (object-type designator)))))
 
 (defun path-node (plan path)
-  "The node of PLAN's tree at PATH."
-  (cram-xform.reasoning:task-at-path (tree-of plan) path))
+  "The node at PATH of the tree of PLAN (a top-level plan's name or a task tree)."
+  (cram-xform.reasoning:task-at-path (cram-xform.reasoning:find-task-tree plan) path))
 
 (defun schema-nodes (plan value)
   "VALUE, a path or a list (of lists) of paths from an input schema, with each
