@@ -165,12 +165,11 @@ other transports that may share a carrier with it, in the order they run."
     (values anchor (in-execution-order (remove anchor others)))))
 
 (defun carrier-transports (input-schema top-level-name)
-  "The transports the tray-rule puts on one carrier, in the order they run:
-of the anchors the solutions of INPUT-SCHEMA give (the delivery paths of
-task-transporting-with-tray), the
-one whose transport has the most others that fit with it (the first such),
-its transport and the earliest of those others, at most `*carrier-capacity*'
-in all."
+  "The transports the tray-rule puts on one carrier, in the order they run.
+Of the anchors the solutions of INPUT-SCHEMA give (the delivery paths of
+task-transporting-with-tray), the one whose transport has the most others
+that fit with it (the first such): its transport and the earliest of those
+others, at most `*carrier-capacity*' in all."
   (let ((best-anchor nil)
         (best-others '()))
     (dolist (bindings (cut:force-ll input-schema))
