@@ -60,3 +60,14 @@ takes the input schema and the top-level plan's name."))
                      (transformation-rule-error-rule condition)
                      (rule-ran-plan-top-level-name condition))))
   (:documentation "A rule's transformation ran the plan it was applied to."))
+
+(setf (documentation 'transformation-rule-error-rule 'function)
+      "The name of the rule the transformation-rule-error CONDITION is about."
+      (documentation 'invalid-applicability-query-query 'function)
+      "The query the invalid-applicability-query CONDITION was signalled for."
+      (documentation 'invalid-applicability-query-cause 'function)
+      "The Prolog error compiling the query signalled, or NIL when the query was no goal at all."
+      (documentation 'missing-transformation-function-reason 'function)
+      "What is wrong with the rule's function, a string."
+      (documentation 'no-recorded-task-tree-top-level-name 'function)
+      "The name of the top-level plan that has no recorded task tree.")

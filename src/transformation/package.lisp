@@ -26,7 +26,7 @@
    #:rule-application-top-level-name #:rule-application-input-schema
    #:rule-application-changed-nodes #:rule-applications #:transformed-task-p
    ;; pictures
-   #:save-transformation-pictures
+   #:save-transformation-pictures #:*picture-depth*
    ;; the rules
    #:both-hands-rule #:environment-rule #:tray-rule
    #:*carrier-type* #:*carrier-capacity* #:*carrier-search-location* #:carrier-target-pose))
