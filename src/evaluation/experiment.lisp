@@ -17,7 +17,9 @@
 ;;;;   :container-work       door radians plus drawer metres (container_work)
 ;;;;
 ;;;; Any other keyword is stored too.  Values are reals or booleans (stored as
-;;;; 1 and 0).  A sample function that signals an error gives a run with status
+;;;; 1 and 0).  A string returned as a second value is stored as the run's
+;;;; failure note (what went wrong in an error run; the report counts them).
+;;;; A sample function that signals an error gives a run with status
 ;;;; "failed" and the condition's message, which counts as an error run.
 ;;;;
 ;;;; The runner's workers are fresh SBCL processes: each rebuilds the

@@ -46,7 +46,7 @@
    ;; scenario experiments
    #:*recording-attempts* #:*rule-application-limit* #:*original-variant*
    #:find-rule #:parse-rules #:variant-name #:variant-rules #:scenario-experiment-name
-   #:default-samples #:scenario-run-metrics #:record-original-run #:transform-recorded-run
+   #:default-samples #:scenario-run-metrics #:scenario-run-note #:record-original-run #:transform-recorded-run
    #:transformed-plan #:scenario-experiment
    ;; the thesis' experiments
    #:*thesis-experiments* #:*thesis-tables-by-variant* #:thesis-experiments

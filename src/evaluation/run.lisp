@@ -8,8 +8,10 @@
   "One finished sample: EXPERIMENT-NAME, VARIANT (strings) and SEED identify it;
 STATUS is :succeeded, :failed (the sample function signalled FAILURE, a
 message) or :crashed (the worker process died while running it, FAILURE says
-how); METRICS is a property list of keywords and reals; WALL-SECONDS the wall
-time it took; WORKER names the process (host:pid)."
+how); a :succeeded run may have a FAILURE too, the note its sample function
+gave on what went wrong in it (why it is an error run); METRICS is a property
+list of keywords and reals; WALL-SECONDS the wall time it took; WORKER names
+the process (host:pid)."
   (experiment-name "" :type string :read-only t)
   (variant "" :type string :read-only t)
   (seed 0 :type (integer 0) :read-only t)
@@ -107,16 +109,19 @@ of SBCL advances in steps of milliseconds)."
   "Run the sample of VARIANT for SEED of EXPERIMENT in this process and return
 its `run'.  The sample function runs with `*random-state*' made from SEED; an
 error it signals, or metrics that are not a property list of reals and
-booleans, make a :failed run whose failure is the message."
+booleans, make a :failed run whose failure is the message.  A string the
+sample function returns as its second value is the run's failure, a note on
+what went wrong in a run that finished."
   (let ((start (wall-clock-seconds))
         (status :succeeded)
         (failure nil)
         (metrics '()))
     (handler-case
-        (setf metrics (normalize-metrics
-                       (call-with-seeded-random-state
-                        seed (lambda () (funcall (experiment-sample-function experiment)
-                                                 variant seed)))))
+        (multiple-value-bind (sample-metrics note)
+            (call-with-seeded-random-state
+             seed (lambda () (funcall (experiment-sample-function experiment) variant seed)))
+          (setf metrics (normalize-metrics sample-metrics)
+                failure (and (stringp note) note)))
       ;; Stack exhaustion is a storage-condition, not an error; an interrupt is
       ;; neither and still stops the run.
       ((or error storage-condition) (condition)

@@ -109,6 +109,36 @@ scenario 1 with ITEMS items): scenario-1-4, scenario-2, ..."
           (list :goal-reached (cram-xform.scenarios:goal-check-passed-p
                                (cram-xform.scenarios:scenario-run-goal-check run)))))
 
+(defun action-failure-text (node)
+  "What failed at the action node NODE: its action type, its object's type and
+the class of its failure, as \"fetching spoon failed: object-unfetchable\"."
+  (let* ((designator (action-node-designator node))
+         (object (desig:desig-prop-value designator :object))
+         (object-type (and (desig:designator-p object) (desig:desig-prop-value object :type))))
+    (format nil "~(~a~)~@[ ~(~a~)~] failed: ~(~a~)" (action-type designator) object-type
+            (type-of (cpl:task-tree-node-failure node)))))
+
+(defun scenario-run-note (run)
+  "A line saying what went wrong in the scenario-run RUN, NIL when nothing
+did: the first fetching or delivering that failed, else the innermost action
+the failure that ended the run came from, else the objects that missed their
+goals."
+  (let* ((tree (cram-xform.scenarios:scenario-run-task-tree run))
+         (failure (cram-xform.scenarios:scenario-run-failure run))
+         (failed (failed-actions tree)))
+    (cond (failed (action-failure-text (first failed)))
+          (failure
+           (let ((origin (find failure (performed-actions tree)
+                               :key #'cpl:task-tree-node-failure :from-end t)))
+             (if origin
+                 (action-failure-text origin)
+                 (format nil "the plan failed: ~(~a~)" (type-of failure)))))
+          ((not (cram-xform.scenarios:goal-check-passed-p
+                 (cram-xform.scenarios:scenario-run-goal-check run)))
+           (format nil "goals not reached: ~{~(~a~)~^, ~}"
+                   (cram-xform.scenarios:goal-check-failed-objects
+                    (cram-xform.scenarios:scenario-run-goal-check run)))))))
+
 (defun completed-run-p (run)
   "True when the scenario-run RUN did its task: no error, and its goals reached."
   (and (not (error-task-tree-p (cram-xform.scenarios:scenario-run-task-tree run)))
@@ -185,12 +215,13 @@ recorded from RECORDING-SEED on, and keep them for `transformed-plan'."
 
 (defun scenario-sample (experiment-name scenario variant seed)
   "The metrics of one run of VARIANT of the experiment EXPERIMENT-NAME on
-SCENARIO with SEED."
-  (scenario-run-metrics
-   (cram-xform.scenarios:run-scenario
-    scenario :seed seed
-             :task-tree (unless (string= variant *original-variant*)
-                          (transformed-plan experiment-name variant)))))
+SCENARIO with SEED and, as a second value, what went wrong in it (see
+`scenario-run-note')."
+  (let ((run (cram-xform.scenarios:run-scenario
+              scenario :seed seed
+                       :task-tree (unless (string= variant *original-variant*)
+                                    (transformed-plan experiment-name variant)))))
+    (values (scenario-run-metrics run) (scenario-run-note run))))
 
 ;;; Figures.
 

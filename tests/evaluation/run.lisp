@@ -65,3 +65,20 @@
         :setup-seed 11 :setup-function (lambda () (push (random 1000000) drawn)))))
     (is (= 2 (length drawn)))
     (is (= (first drawn) (second drawn)))))
+
+(test a-sample-may-note-what-went-wrong-in-a-finished-run
+  (let ((run (cram-xform.evaluation:run-sample
+              (sample-experiment (lambda (variant seed)
+                                   (declare (ignore variant))
+                                   (values (list :error t :actions seed)
+                                           (format nil "fetching failed at seed ~d" seed))))
+              "original" 4)))
+    (is (eq :succeeded (cram-xform.evaluation:run-status run)))
+    (is (string= "fetching failed at seed 4" (cram-xform.evaluation:run-failure run)))
+    (is (equal '(:error 1 :actions 4) (cram-xform.evaluation:run-metrics run))))
+  (is (null (cram-xform.evaluation:run-failure
+             (cram-xform.evaluation:run-sample
+              (sample-experiment (lambda (variant seed)
+                                   (declare (ignore variant seed))
+                                   (values (list :actions 1) :not-a-note)))
+              "original" 1)))))

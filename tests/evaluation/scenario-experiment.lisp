@@ -61,6 +61,8 @@
     ;; Two transports, each a fetching and a delivering at least.
     (is (<= 6 (getf metrics :actions)))
     (is (eq (cram-xform.scenarios:scenario-run-succeeded-p run) (getf metrics :goal-reached)))
+    (is (eq (null (cram-xform.evaluation:scenario-run-note run))
+            (cram-xform.scenarios:scenario-run-succeeded-p run)))
     (is (zerop (getf metrics :container-work)))))
 
 (test a-transformed-plan-is-the-recorded-run-with-the-rules-applied
