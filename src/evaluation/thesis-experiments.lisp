@@ -83,7 +83,7 @@ them on STREAM (NIL: not printed).  Returns the file written, or NIL."
 ;;; make eval, make run, make merge.
 
 (defun evaluate (&key (scenario 1) (items 4) rules samples (seed 1) (workers 2)
-                      (out #p"results/") shard (recording-seed 0)
+                      (out #p"results/") shard (recording-seed 0) on-event
                       (progress-stream *error-output*) (report-stream *standard-output*))
   "Evaluate the thesis' scenario SCENARIO (1, 2 or 3; scenario 1 with ITEMS
 items): record one run of its original plan, apply RULES to it (rule names,
@@ -94,8 +94,9 @@ the seeds SEED, SEED + 1, ... on WORKERS worker processes (0: in this
 process), only every n-th seed for the SHARD k/n.  Every run is stored at
 once in OUT/runs.sqlite, so that a call killed and made again resumes; the
 reports go into OUT (see `write-reports') with, when the comparison is one of
-the thesis', OUT/thesis-comparison.md.  This is what `make eval' calls.
-Returns the experiment's summary."
+the thesis', OUT/thesis-comparison.md.  ON-EVENT is as for
+`run-missing-samples'.  This is what `make eval' calls.  Returns the
+experiment's summary."
   (let* ((rules (parse-rules rules))
          (experiment (scenario-experiment :scenario scenario :items items
                                           :variants (remove-duplicates
@@ -105,6 +106,7 @@ Returns the experiment's summary."
                                           :recording-seed recording-seed))
          (out (uiop:ensure-directory-pathname out))
          (summary (run-experiment experiment :out out :workers workers :shard shard
+                                             :on-event on-event
                                              :progress-stream progress-stream
                                              :report-stream report-stream)))
     (write-thesis-comparison-reports (list summary) out :stream report-stream)
@@ -150,10 +152,18 @@ in the order of `*thesis-experiments*', then the others."
                     :test #'string=))
       most-positive-fixnum))
 
+(defun experiment-order (name)
+  "Where the experiment named NAME goes among several: in the order of the
+thesis (scenario 1 with 4, 3 and 2 items, scenarios 2 and 3)."
+  (multiple-value-bind (scenario items) (parse-experiment-name name)
+    (+ (* 10 scenario) (- 4 (or items 4)))))
+
 (defun stored-scenario-experiments (store &key (recording-seed 0))
   "The scenario experiments whose runs STORE holds, rebuilt from the store:
-per experiment name its stored variants and seeds."
-  (loop for name in (stored-experiment-names store)
+per experiment name its stored variants and seeds, in the thesis' order."
+  (loop for name in (sort (remove-if-not #'parse-experiment-name
+                                         (stored-experiment-names store))
+                          #'< :key #'experiment-order)
         for (scenario items) = (multiple-value-list (parse-experiment-name name))
         when scenario
           collect (let ((variants (stable-sort (stored-variants store name) #'<

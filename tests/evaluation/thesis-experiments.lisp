@@ -70,6 +70,27 @@ printing nothing; returns the summary."
         (is (equal first again))
         (is (equal first workers))))))
 
+(test an-eval-whose-worker-is-killed-ends-with-every-sample-once
+  (cram-xform.tests:with-temporary-directory (directory)
+    (flet ((subdirectory (name) (merge-pathnames (format nil "~a/" name) directory)))
+      (let ((started 0) (killed nil) (lock (bt:make-lock)))
+        (quiet-evaluation (subdirectory "killed") :scenario 1 :items 2 :rules "both-hands"
+                                                  :samples 3 :workers 2
+                          :on-event (lambda (event &key pid &allow-other-keys)
+                                      (when (eq event :run-started)
+                                        (bt:with-lock-held (lock)
+                                          (when (= (incf started) 3)
+                                            (setf killed pid)
+                                            (kill-process pid))))))
+        (is (integerp killed))
+        (is (equal '(("both-hands" 3) ("original" 3))
+                   (runs-per-variant (subdirectory "killed") "scenario-1-2")))
+        (quiet-evaluation (subdirectory "reference") :scenario 1 :items 2 :rules "both-hands"
+                                                     :samples 3 :workers 0)
+        (is (equal (csv-without-wall-time (merge-pathnames "samples.csv" (subdirectory "reference")))
+                   (csv-without-wall-time (merge-pathnames "samples.csv"
+                                                           (subdirectory "killed")))))))))
+
 (test an-eval-with-no-rule-runs-the-original-plan-only
   (cram-xform.tests:with-temporary-directory (directory)
     (let ((summary (quiet-evaluation directory :scenario 2 :rules "none" :samples 1 :workers 0)))
@@ -131,4 +152,10 @@ printing nothing; returns the summary."
         (is (search (format nil "## Table ~a:" table-name)
                     (alexandria:read-file-into-string (merge-pathnames "report.md" directory)))))
       (is (search "scenario-3" text))
-      (is (search "Against the thesis" text)))))
+      (is (search "Against the thesis" text))
+      ;; Merged elsewhere, the store gives back all five experiments.
+      (let ((merged (merge-pathnames "merged/" directory)))
+        (is (= 13 (cram-xform.evaluation:merge-evaluations (list (namestring directory)) merged
+                                                           :report-stream nil)))
+        (is (equal (read-lines (merge-pathnames "samples.csv" directory))
+                   (read-lines (merge-pathnames "samples.csv" merged))))))))
