@@ -16,8 +16,8 @@
   "Carries out opening-gripper, closing-gripper and gripping motions.")
 
 (defparameter *carrier-types* '(:tray)
-  "The object types that carry what is put on them: an object let go on one
-is attached to it.")
+  "The object types that carry what is put on them: an object let go standing
+on one (on the top of its collision geometry) is attached to it.")
 
 (defparameter *finger-pad-reach* '(-0.012d0 0.028d0)
   "Where the finger pads reach along the tool frame's x, behind and beyond it (m).")
@@ -119,14 +119,42 @@ not count."
                                     (btr:objects (btr:world robot)))))
     (if (member preferred candidates) preferred (first candidates))))
 
+(defparameter *support-tolerance* 0.01d0
+  "How far (m) an object's bottom may be from a carrier's surface under it for
+the object to stand on the carrier.")
+
+(defun object-footprint (object)
+  "Where OBJECT stands, as three values in the map: the x and y of the centre
+of its box and the height of its box's lowest corner."
+  (multiple-value-bind (frame minimum maximum) (object-box object)
+    (let ((centre (cl-tf:transform-point frame (apply #'cl-tf:make-3d-vector
+                                                      (mapcar (lambda (low high) (/ (+ low high) 2))
+                                                              minimum maximum)))))
+      (values (cl-tf:x centre) (cl-tf:y centre)
+              (loop for x in (list (first minimum) (first maximum))
+                    minimize (loop for y in (list (second minimum) (second maximum))
+                                   minimize (loop for z in (list (third minimum) (third maximum))
+                                                  minimize (cl-tf:z (cl-tf:transform-point
+                                                                     frame (cl-tf:make-3d-vector x y z))))))))))
+
+(defun stands-on-p (object carrier type)
+  "True when OBJECT stands on CARRIER, an object of TYPE: the centre of
+OBJECT's footprint is over CARRIER's geometry and OBJECT's bottom is within
+`*support-tolerance*' of CARRIER's top surface there.  Origins say nothing
+about it: a flat object on a tray has its origin level with the tray's."
+  (multiple-value-bind (x y bottom) (object-footprint object)
+    (let* ((local (cl-tf:transform-point (cl-tf:transform-inv (cl-tf:pose->transform (btr:pose carrier)))
+                                         (cl-tf:make-3d-vector x y bottom)))
+           (surface (object-type-surface-height type (cl-tf:x local) (cl-tf:y local))))
+      (and surface (<= (abs (- (cl-tf:z local) surface)) *support-tolerance*)))))
+
 (defun support-carrier (object)
-  "The carrier (an item of `*carrier-types*') OBJECT stands on, or NIL."
-  (let ((world (btr:world object)))
-    (find-if (lambda (other)
-               (and (typep other 'btr:item)
-                    (intersection (btr:item-types other) *carrier-types*)
-                    (< (cl-tf:z (cl-tf:origin (btr:pose other))) (cl-tf:z (cl-tf:origin (btr:pose object))))))
-             (btr:find-objects-in-contact world object :margin 0.005d0))))
+  "The carrier (an item of `*carrier-types*') OBJECT touches and stands on, or NIL."
+  (find-if (lambda (other)
+             (let ((type (and (typep other 'btr:item)
+                              (find-if (lambda (type) (member type *carrier-types*)) (btr:item-types other)))))
+               (and type (stands-on-p object other type))))
+           (btr:find-objects-in-contact (btr:world object) object :margin 0.005d0)))
 
 (defun let-go (robot arm)
   "Open ROBOT's ARM gripper and let go of what it holds.  Returns the object

@@ -74,6 +74,18 @@ two lists: the minimum x y z and the maximum x y z."
     (values (loop for axis below 3 collect (reduce #'min corners :key (lambda (c) (nth axis c))))
             (loop for axis below 3 collect (reduce #'max corners :key (lambda (c) (nth axis c)))))))
 
+(defun object-type-surface-height (type x y)
+  "The height, in the frame of an object of TYPE, of the top of its collision
+geometry over the point X Y of that frame: what stands on the object there
+stands at this height; NIL when none of its geometry is under X Y."
+  (loop for geometry in (ffi:urdf-link-collisions (object-type-link type))
+        for corners = (geometry-corners geometry)
+        when (and (<= (reduce #'min corners :key #'first) x (reduce #'max corners :key #'first))
+                  (<= (reduce #'min corners :key #'second) y (reduce #'max corners :key #'second)))
+          maximize (reduce #'max corners :key #'third) into top
+          and count t into under
+        finally (return (and (plusp under) top))))
+
 (defun object-type-dimensions (type)
   "The size of TYPE's bounding box along its x, y and z, a cl-tf 3d-vector."
   (multiple-value-bind (minimum maximum) (object-type-bounds type)

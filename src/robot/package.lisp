@@ -22,7 +22,8 @@
    #:robot-link-pose #:tool-frame-pose #:arm-joint-positions #:ik
    ;; object-types.lisp
    #:*object-types* #:object-type-urdf-pathname #:object-type-description #:object-type-mass
-   #:object-type-bounds #:object-type-dimensions #:object-type-bottom-height #:standing-pose
+   #:object-type-bounds #:object-type-dimensions #:object-type-bottom-height
+   #:object-type-surface-height #:standing-pose
    ;; grasps.lisp
    #:*pre-grasp-distance* #:*lift-distance* #:*grasp-aliases*
    #:grasp #:grasp-p #:grasp-object-type #:grasp-name #:grasp-position #:grasp-approach

@@ -114,3 +114,43 @@
           (go-to 0.2d0 0.9d0 -0.5d0)
           (is (not (cl-tf:pose= tray-before (btr:pose tray) 0.1d0 0.1d0)))
           (is (cl-tf:pose= before (on-tray) 1d-6 1d-6)))))))
+
+(test a-spoon-let-go-in-a-held-tray-s-place-travels-with-it-though-its-origin-is-level-with-the-tray-s
+  (with-projection (world :robot-pose (base-pose 0.3d0 0.5d0) :seed 3)
+    (let* ((robot robot:*projected-robot*)
+           (tray-pose (cl-tf:make-pose (cl-tf:make-3d-vector 1.0d0 0.7d0 0.95d0) (cl-tf:make-identity-rotation)))
+           (tray (robot:spawn-object :tray :tray tray-pose))
+           (spoon (robot:spawn-object :spoon :spoon (robot:object-relative->map
+                                                     (robot:tool-frame-pose robot :right)
+                                                     (cl-tf:transform->pose
+                                                      (cl-tf:transform-inv
+                                                       (cl-tf:pose->transform (robot:grasp-pose :spoon :top))))))))
+      (gripper-motion :opening-gripper '(:left :right))
+      (move-tool :left (second (robot:grasp-poses :tray :rim tray-pose)))
+      (exe:perform (desig:a motion (type gripping) (gripper (:left :right))))
+      (is (equal `((:left . ,tray) (:right . ,spoon)) (robot:held-objects robot)))
+      ;; The spoon in the tray's first place, as placing puts it: its bottom on the plate.
+      (setf (btr:pose spoon) (robot:object-relative->map (btr:pose tray) (robot:tray-slot-pose 0 :spoon)))
+      (is (= (cl-tf:z (cl-tf:origin (btr:pose tray))) (cl-tf:z (cl-tf:origin (btr:pose spoon)))))
+      (gripper-motion :opening-gripper :right)
+      (is (btr:object-attached tray spoon))
+      (let ((tray-before (btr:pose tray)))
+        (go-to 0.2d0 0.9d0 -0.5d0)
+        (is (not (cl-tf:pose= tray-before (btr:pose tray) 0.1d0 0.1d0)))
+        (is (< (cl-tf:v-dist (cl-tf:origin (robot:object-relative->map (btr:pose tray)
+                                                                       (robot:tray-slot-pose 0 :spoon)))
+                             (cl-tf:origin (btr:pose spoon)))
+               0.005d0)
+            "the spoon stays in its place on the tray")))))
+
+(test an-object-touching-a-tray-s-rim-from-beside-it-does-not-stand-on-the-tray
+  (with-projection (world)
+    (let* ((height (robot:surface-top-height robot:*sink-counter-top*))
+           (tray (robot:spawn-object :tray :tray (robot:standing-pose :tray (+ height 0.05d0) 1.45d0 0.4d0)))
+           ;; The milk stands on the counter, its side 2 mm from the tray's -y edge,
+           ;; its top above the tray's.
+           (milk (robot:spawn-object :milk :milk (robot:standing-pose :milk height 1.45d0
+                                                                      (- 0.4d0 0.15d0 0.03d0 0.002d0)))))
+      (is (member tray (btr:find-objects-in-contact world milk :margin 0.005d0)))
+      (is (> (cl-tf:z (cl-tf:origin (btr:pose milk))) (cl-tf:z (cl-tf:origin (btr:pose tray)))))
+      (is (null (robot::support-carrier milk))))))

@@ -41,5 +41,11 @@
                                                              (cl-tf:make-identity-rotation))))
            1d-9))))
 
+(test a-tray-s-surface-is-its-plate-inside-and-its-rim-at-the-edge
+  (is (= -0.005d0 (cram-xform.robot:object-type-surface-height :tray 0.1d0 0.05d0)) "the plate's top")
+  (is (= 0.015d0 (cram-xform.robot:object-type-surface-height :tray 0.1d0 0.145d0)) "the rim's top")
+  (is (null (cram-xform.robot:object-type-surface-height :tray 0.3d0 0d0)) "beside the tray")
+  (is (= 0.005d0 (cram-xform.robot:object-type-surface-height :spoon 0d0 0d0))))
+
 (test unknown-object-types-are-named
   (signals error (cram-xform.robot:object-type-urdf-pathname :teapot)))
