@@ -137,23 +137,26 @@ of its box and the height of its box's lowest corner."
                                                   minimize (cl-tf:z (cl-tf:transform-point
                                                                      frame (cl-tf:make-3d-vector x y z))))))))))
 
-(defun stands-on-p (object carrier type)
-  "True when OBJECT stands on CARRIER, an object of TYPE: the centre of
-OBJECT's footprint is over CARRIER's geometry and OBJECT's bottom is within
-`*support-tolerance*' of CARRIER's top surface there.  Origins say nothing
-about it: a flat object on a tray has its origin level with the tray's."
-  (multiple-value-bind (x y bottom) (object-footprint object)
-    (let* ((local (cl-tf:transform-point (cl-tf:transform-inv (cl-tf:pose->transform (btr:pose carrier)))
-                                         (cl-tf:make-3d-vector x y bottom)))
-           (surface (object-type-surface-height type (cl-tf:x local) (cl-tf:y local))))
-      (and surface (<= (abs (- (cl-tf:z local) surface)) *support-tolerance*)))))
+(defun stands-on-p (object support)
+  "True when OBJECT stands on SUPPORT, an item of one of `*object-types*': the
+centre of OBJECT's footprint is over SUPPORT's collision geometry and OBJECT's
+bottom is within `*support-tolerance*' of the top of that geometry there.
+Origins say nothing about it: a flat object on a tray has its origin level
+with the tray's."
+  (let ((type (find-if (lambda (type) (member type *object-types*)) (btr:item-types support))))
+    (and type
+         (multiple-value-bind (x y bottom) (object-footprint object)
+           (let* ((local (cl-tf:transform-point (cl-tf:transform-inv (cl-tf:pose->transform (btr:pose support)))
+                                                (cl-tf:make-3d-vector x y bottom)))
+                  (surface (object-type-surface-height type (cl-tf:x local) (cl-tf:y local))))
+             (and surface (<= (abs (- (cl-tf:z local) surface)) *support-tolerance*)))))))
 
 (defun support-carrier (object)
   "The carrier (an item of `*carrier-types*') OBJECT touches and stands on, or NIL."
   (find-if (lambda (other)
-             (let ((type (and (typep other 'btr:item)
-                              (find-if (lambda (type) (member type *carrier-types*)) (btr:item-types other)))))
-               (and type (stands-on-p object other type))))
+             (and (typep other 'btr:item)
+                  (intersection (btr:item-types other) *carrier-types*)
+                  (stands-on-p object other)))
            (btr:find-objects-in-contact (btr:world object) object :margin 0.005d0)))
 
 (defun let-go (robot arm)

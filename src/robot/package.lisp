@@ -71,7 +71,7 @@
    #:*perception-image-width* #:*perception-image-height* #:*perception-visibility-threshold*
    #:*perception-miss-probability* #:perception-camera
    ;; gripper-module.lisp
-   #:*carrier-types* #:held-objects #:object-between-fingers
+   #:*carrier-types* #:*support-tolerance* #:stands-on-p #:held-objects #:object-between-fingers
    ;; environment-module.lisp
    #:*environment-joint-speed*
    ;; projected-robot.lisp

@@ -14,11 +14,26 @@
       (is (= (* 2 pp-plans:*carrier-slots*) (length places)))
       (is (cl-tf:v= (cl-tf:origin (first places)) (cl-tf:origin (second places)) 1d-12))
       (is (plusp (cl-tf:x (cl-tf:rotate (cl-tf:orientation (first places)) (cl-tf:make-3d-vector 1 0 0)))))
-      (setf (btr:pose (world-object :cup-1)) (third places))
+      (setf (btr:pose (world-object :cup-1))
+            (cram-xform.robot:object-relative->map (btr:pose tray) (cram-xform.robot:tray-slot-pose 1 :cup)))
       (is (= (* 2 (1- pp-plans:*carrier-slots*)) (length (pp-plans:carrier-free-slot-poses tray :milk))))
       ;; The place the cup takes counts as free for the cup itself.
       (is (= (* 2 pp-plans:*carrier-slots*)
              (length (pp-plans:carrier-free-slot-poses tray :cup :placed (world-object :cup-1))))))))
+
+(test a-spoon-in-a-tray-s-place-takes-it-though-its-origin-is-level-with-the-tray-s
+  (with-plan-world (:tray)
+    (let* ((tray (world-object :tray-1))
+           (place (cram-xform.robot:object-relative->map (btr:pose tray)
+                                                         (cram-xform.robot:tray-slot-pose 0 :spoon)))
+           (spoon (cram-xform.robot:spawn-object :spoon-1 :spoon place)))
+      (is (< (abs (- (cl-tf:z (cl-tf:origin (btr:pose tray))) (cl-tf:z (cl-tf:origin (btr:pose spoon)))))
+             1d-9))
+      (let ((free (pp-plans:carrier-free-slot-poses tray :breakfast-cereal)))
+        (is (= (* 2 (1- pp-plans:*carrier-slots*)) (length free)))
+        (is (notany (lambda (pose) (< (cl-tf:v-dist (cl-tf:origin pose) (cl-tf:origin place)) 0.05d0))
+                    free)
+            "the spoon's place is not offered to the cereal")))))
 
 (test a-location-on-the-carrier-is-resolved-to-its-first-free-place
   (with-plan-world (:tray)
