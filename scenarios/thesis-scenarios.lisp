@@ -4,7 +4,9 @@
 
 ;;; Scenario 1: spoon, breakfast-cereal, milk and cup on the sink counter go
 ;;; to the kitchen island (also with 3 items: cereal, milk, cup; and with 2:
-;;; cereal, milk).  Scenario 2: milk and cup on the fridge's middle shelf and
+;;; cereal, milk); a tray stands on its base at the counter's fridge end,
+;;; which the plan leaves be and the tray-rule uses (thesis Figures 3.8 and
+;;; 3.9, and its chapter 4, which evaluates scenario 1 with the tray-rule).  Scenario 2: milk and cup on the fridge's middle shelf and
 ;;; breakfast-cereal on its bottom shelf, the fridge closed, go to the
 ;;; island.  Scenario 3: breakfast-cereal and spoon on the sink counter, milk
 ;;; and cup in the fridge, a tray on its base on the sink counter; all four
@@ -38,6 +40,11 @@
 (defparameter *scenario-3-counter-places*
   '((:breakfast-cereal 1.5d0 0.6d0) (:spoon 1.42d0 0.9d0))
   "Where scenario 3's counter objects stand on the sink counter, as (type x y).")
+
+(defparameter *scenario-1-tray-place* '(1.45d0 -0.2d0)
+  "Where scenario 1's tray stands on its base on the sink counter, as (x y),
+turned as scenario 3's: at the counter's fridge end, its rim 0.11 m short of
+the spoon, so that it blocks none of the items, with 2, 3 or 4.")
 
 (defparameter *scenario-3-tray-place* '(1.45d0 0.2d0)
   "Where scenario 3's tray stands on its base on the sink counter, as (x y);
@@ -144,16 +151,29 @@ target-pose), from the sink counter, then each of FRIDGE-TRANSPORTS,
     (3 '(:breakfast-cereal :milk :cup))
     (2 '(:breakfast-cereal :milk))))
 
+(defun tray-objects (place)
+  "A tray on its base on the sink counter at PLACE, (x y), both turned by pi/2."
+  (let ((height (cram-xform.robot:surface-top-height cram-xform.robot:*sink-counter-top*))
+        (yaw (/ pi 2)))
+    (destructuring-bind (x y) place
+      (list (make-scenario-object :tray-base-1 :tray-base
+                                  (cram-xform.robot:standing-pose :tray-base height x y :yaw yaw))
+            (make-scenario-object :tray-1 :tray
+                                  (cram-xform.robot:standing-pose
+                                   :tray (+ height (cl-tf:z (cram-xform.robot:object-type-dimensions :tray-base)))
+                                   x y :yaw yaw))))))
+
 (defun make-scenario-1 (items)
-  "Scenario 1 with ITEMS items."
+  "Scenario 1 with ITEMS items, a tray standing by."
   (let ((types (scenario-1-objects items)))
     (make-scenario
      :name (intern (format nil "SCENARIO-1-~d" items) :keyword)
-     :description (format nil "Scenario 1: ~{~(~a~)~^, ~} from the sink counter to the kitchen island" types)
+     :description (format nil "Scenario 1: ~{~(~a~)~^, ~} from the sink counter to the kitchen island; a tray on its base on the sink counter" types)
      :plan 'scenario-1
      :arguments (list (mapcar (lambda (type) (list type (island-target type))) types))
-     :objects (counter-objects (remove-if-not (lambda (place) (member (first place) types))
-                                              *counter-places*))
+     :objects (append (counter-objects (remove-if-not (lambda (place) (member (first place) types))
+                                                      *counter-places*))
+                      (tray-objects *scenario-1-tray-place*))
      :robot-pose *robot-start-pose*
      :goals (island-goals types))))
 
@@ -171,18 +191,6 @@ target-pose), from the sink counter, then each of FRIDGE-TRANSPORTS,
      :robot-pose *robot-start-pose*
      :goals (island-goals types))))
 
-(defun tray-objects ()
-  "Scenario 3's tray on its base on the sink counter."
-  (let ((height (cram-xform.robot:surface-top-height cram-xform.robot:*sink-counter-top*))
-        (yaw (/ pi 2)))
-    (destructuring-bind (x y) *scenario-3-tray-place*
-      (list (make-scenario-object :tray-base-1 :tray-base
-                                  (cram-xform.robot:standing-pose :tray-base height x y :yaw yaw))
-            (make-scenario-object :tray-1 :tray
-                                  (cram-xform.robot:standing-pose
-                                   :tray (+ height (cl-tf:z (cram-xform.robot:object-type-dimensions :tray-base)))
-                                   x y :yaw yaw))))))
-
 (defun make-scenario-3 ()
   "Scenario 3: two objects from the sink counter and two from the fridge to
 the island, a tray standing by on the counter."
@@ -198,7 +206,7 @@ the island, a tray standing by on the counter."
                               fridge-types))
      :objects (append (counter-objects *scenario-3-counter-places*)
                       (fridge-objects fridge-types)
-                      (tray-objects))
+                      (tray-objects *scenario-3-tray-place*))
      :robot-pose *robot-start-pose*
      :goals (island-goals (append counter-types fridge-types)))))
 

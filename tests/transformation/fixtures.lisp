@@ -156,34 +156,6 @@ path replaced by the node of PLAN's tree it names."
           (push (cons key run) *recorded-runs*)
           run))))
 
-(defparameter *scenario-1-tray-place* '(1.45d0 0.05d0)
-  "Where, on the sink counter, the tests' scenario 1 with a tray has the
-tray: beside scenario 1's three items, on its base, turned as in scenario 3.")
-
-(defun scenario-1-with-tray ()
-  "Scenario 1 with 3 items and, as in the thesis' Figure 3.9, a tray on the
-sink counter, which the registered scenario 1 lacks."
-  (let* ((base (scenario-of 1 3))
-         (height (cram-xform.robot:surface-top-height cram-xform.robot:*sink-counter-top*))
-         (yaw (/ pi 2)))
-    (destructuring-bind (x y) *scenario-1-tray-place*
-      (cram-xform.scenarios:make-scenario
-       :name :scenario-1-3-with-tray
-       :description "Scenario 1 with 3 items and a tray on the sink counter"
-       :plan (cram-xform.scenarios:scenario-plan base)
-       :arguments (cram-xform.scenarios:scenario-arguments base)
-       :objects (append (cram-xform.scenarios:scenario-objects base)
-                        (list (cram-xform.scenarios:make-scenario-object
-                               :tray-base-1 :tray-base
-                               (cram-xform.robot:standing-pose :tray-base height x y :yaw yaw))
-                              (cram-xform.scenarios:make-scenario-object
-                               :tray-1 :tray
-                               (cram-xform.robot:standing-pose
-                                :tray (+ height (cl-tf:z (cram-xform.robot:object-type-dimensions :tray-base)))
-                                x y :yaw yaw))))
-       :robot-pose (cram-xform.scenarios:scenario-robot-pose base)
-       :goals (cram-xform.scenarios:scenario-goals base)))))
-
 (defmacro with-recorded-plan ((plan run) &body body)
   "Run BODY with the task tree of the scenario RUN registered as the tree of
 its top-level plan, whose name PLAN is bound to, in a registry of task trees

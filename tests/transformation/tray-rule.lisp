@@ -138,9 +138,8 @@
                  (subseq (step-sequence (run-top-node transformed) '(:fetching :delivering :searching))
                          0 7))))))
 
-(test scenario-1-with-a-tray-transformed-carries-its-three-objects-on-the-tray-and-reaches-its-goal
-  (let* ((scenario (scenario-1-with-tray))
-         (run (cram-xform.scenarios:run-scenario scenario :seed 1)))
+(test scenario-1-transformed-carries-its-three-objects-on-the-tray-and-reaches-its-goal
+  (let ((run (record-run 1 :items 3)))
     (is-true (run-passed-p run))
     (with-recorded-plan (plan run)
       (plt:with-rule-registry (:only '(plt:tray-rule))
@@ -156,3 +155,21 @@
                        (cram-xform.scenarios:scenario-run-goal-check transformed)))
         (is (< 0.005d0 (cram-xform.scenarios:object-goal-result-height-error result) 0.05d0)
             "~a stands on the tray, not on the island" (cram-xform.scenarios:object-goal-result-object result))))))
+
+(test scenario-1-transformed-reaches-its-goal-with-2-3-and-4-items-over-several-seeds
+  (dolist (items '(2 3 4))
+    (loop for seed from 1 to 4
+          do (let ((run (record-run 1 :items items :seed seed)))
+               (with-recorded-plan (plan run)
+                 (plt:with-rule-registry (:only '(plt:tray-rule))
+                   (is (= 1 (length (plt:apply-rules-until-none-applies plan))))))
+               (let ((transformed (run-transformed run :seed (+ 100 seed))))
+                 (is-true (run-passed-p transformed) "~d items, seed ~d: ~a ~a" items seed
+                          (cram-xform.scenarios:scenario-run-goal-check transformed)
+                          (cram-xform.scenarios:scenario-run-failure transformed))
+                 (is (= (min items plt:*carrier-capacity*)
+                        (count-if (lambda (result)
+                                    (< 0.005d0 (cram-xform.scenarios:object-goal-result-height-error result) 0.05d0))
+                                  (cram-xform.scenarios:goal-check-results
+                                   (cram-xform.scenarios:scenario-run-goal-check transformed))))
+                     "~d items, seed ~d: not as many objects as the tray takes stand on it" items seed))))))
