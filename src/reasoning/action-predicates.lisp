@@ -171,9 +171,15 @@ Given one of them, the other is one of the same action type."
   (matching-pair task other #'task-object-description #'tasks-with-object))
 
 (defun poses-within-p (pose other-pose threshold)
-  "True when POSE and OTHER-POSE are at most THRESHOLD metres apart."
+  "True when POSE and OTHER-POSE are at most THRESHOLD metres apart in the
+plane: locations are compared as places on a table, whatever the heights of
+the objects standing there."
   (and pose other-pose
-       (<= (cl-tf:v-dist (cl-tf:origin pose) (cl-tf:origin other-pose)) threshold)))
+       (let ((origin (cl-tf:origin pose))
+             (other-origin (cl-tf:origin other-pose)))
+         (<= (sqrt (+ (expt (- (cl-tf:x origin) (cl-tf:x other-origin)) 2)
+                      (expt (- (cl-tf:y origin) (cl-tf:y other-origin)) 2)))
+             threshold))))
 
 (defun nearby-pair (task other threshold pose-of)
   "The solutions of a predicate relating TASK and OTHER when the poses
@@ -198,13 +204,13 @@ tasks of the same action type in its tree."
 
 (prolog:def-prolog-primitive task-targets-nearby (task other threshold)
   "The targets of the actions of TASK and OTHER are at most THRESHOLD metres
-apart.  Given one of them, the other is one of the same action type."
+apart in the plane.  Given one of them, the other is one of the same action type."
   (nearby-pair task other threshold #'task-target-pose))
 
 (prolog:def-prolog-primitive task-nearby (task other threshold property)
   "The poses of the PROPERTY (a keyword such as :location) of the designators
-of TASK and OTHER are at most THRESHOLD metres apart.  Given one of them,
-the other is one of the same action type."
+of TASK and OTHER are at most THRESHOLD metres apart in the plane.  Given
+one of them, the other is one of the same action type."
   (and (symbolp property)
        (nearby-pair task other threshold (lambda (node) (task-property-pose node property)))))
 

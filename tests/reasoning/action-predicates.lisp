@@ -80,6 +80,16 @@
       (is (= 1 (length (solutions '(task-nearby ?a ?b 0.5 :target) `((?a . ,cereal) (?b . ,milk))))))
       (is (null (solutions '(task-nearby ?a ?b 0.5 :target) `((?a . ,cereal) (?b . ,cup))))))))
 
+(test targets-of-different-heights-near-in-the-plane-are-nearby
+  ;; Cereal and milk 0.4 m apart in the plane, 0.64 m in space.
+  (let ((*fixture-targets* '((:breakfast-cereal 1 1 0.9) (:milk 1 1.4 1.4) (:cup 3 1 1))))
+    (with-three-transports (tree)
+      (destructuring-bind (cereal milk cup) (transport-nodes tree)
+        (is (equal (list cereal milk) (values-of '?other '(task-targets-nearby ?t ?other 0.5) `((?t . ,cereal)))))
+        (is (= 1 (length (solutions '(task-targets-nearby ?a ?b 0.5) `((?a . ,milk) (?b . ,cereal))))))
+        (is (null (solutions '(task-targets-nearby ?a ?b 0.5) `((?a . ,milk) (?b . ,cup)))))
+        (is (= 1 (length (solutions '(task-nearby ?a ?b 0.5 :target) `((?a . ,cereal) (?b . ,milk))))))))))
+
 (test the-both-hands-predicate-finds-transports-from-the-same-location
   (with-three-transports (tree)
     (let ((solutions (solutions '(test-transporting-siblings three-transports ?path ?first ?second)
