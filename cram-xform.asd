@@ -249,7 +249,6 @@ extensions, pp-plans)."
                (:file "rule-support")
                (:file "both-hands-rule")
                (:file "tray-rule")
-               (:file "carrier-placement")
                (:file "environment-rule")))
 
 (defsystem "cram-xform/evaluation"
@@ -535,7 +534,6 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "rule-support")
                (:file "both-hands-rule")
                (:file "tray-rule")
-               (:file "carrier-placement")
                (:file "environment-rule")))
 
 (defsystem "cram-xform/tests/evaluation"

@@ -1,4 +1,4 @@
-;;;; Locations on a carrier (a tray): (a location (on-carrier ?tray) (for ?object) [(slot n)]), the free places of the tray for that object.
+;;;; Locations on and of a carrier (a tray): (a location (on-carrier ?tray) (for ?object) [(slot n)]), the free places of the tray for that object; (a location (carrier-edge-near ?pose) (for ?tray)), where the tray goes down.
 
 (in-package #:cram-xform.plans)
 
@@ -159,3 +159,51 @@ the surface, and the grasp facing out, where the robot stands."
             (cl-tf:make-pose-stamped desig:*map-frame* (cpl:projection-time)
                                      (cl-tf:make-3d-vector (cl-tf:x position) (cl-tf:y position) height)
                                      (cl-tf:euler->quaternion :az yaw))))))))
+
+;;; A rule or plan that knows where objects should go, as poses, but not
+;;; which table that is, asks for (a location (carrier-edge-near ?pose) (for
+;;; ?carrier)): resolved in the world of the run, it is the edge nearest the
+;;; pose of the surface (of desig:*surface-types*) whose edge is nearest.
+
+(defun world-surface-links ()
+  "The surface links of desig:*surface-types* that the current world has."
+  (remove-if-not (lambda (link)
+                   (handler-case (desig:find-surface link)
+                     (desig:designator-error () nil)))
+                 (remove-duplicates (loop for (nil . links) in desig:*surface-types* append links)
+                                    :test #'string=)))
+
+(defun carrier-edge-near (carrier-type pose)
+  "The pose at which a carrier of CARRIER-TYPE goes down at the edge nearest
+POSE of the surface under it (the surface whose edge is nearest, see
+`carrier-edge-pose'), or NIL when the current world has no surface."
+  (let ((x (cl-tf:x (cl-tf:origin pose)))
+        (y (cl-tf:y (cl-tf:origin pose)))
+        (best nil)
+        (best-distance nil))
+    (dolist (link (world-surface-links) best)
+      (let* ((edge (carrier-edge-pose carrier-type link x y))
+             (distance (sqrt (+ (expt (- (cl-tf:x (cl-tf:origin edge)) x) 2)
+                                (expt (- (cl-tf:y (cl-tf:origin edge)) y) 2)))))
+        (when (or (null best-distance) (< distance best-distance))
+          (setf best edge
+                best-distance distance))))))
+
+(defun carrier-edge-location-generator (designator)
+  "The solution of (a location (carrier-edge-near ?pose) (for ?carrier)):
+where the carrier ?CARRIER (an object designator; by default one of the first
+of cram-xform.robot:*carrier-types*) goes down at the edge of the surface
+under ?POSE, nearest ?POSE."
+  (let ((pose (desig:desig-prop-value designator :carrier-edge-near)))
+    (when pose
+      (let* ((carrier (desig:desig-prop-value designator :for))
+             (type (or (and (typep carrier 'desig:object-designator)
+                            (desig:desig-prop-value carrier :type))
+                       (first cram-xform.robot:*carrier-types*)))
+             (edge (carrier-edge-near type pose)))
+        (and edge (list edge))))))
+
+(desig:register-location-generator 'carrier-edge-location-generator 'carrier-edge-location-generator
+                                   :priority 15 :properties '(:carrier-edge-near :for)
+                                   :documentation "(carrier-edge-near ?pose) (for ?carrier): where
+the carrier goes down at the edge of the surface under ?pose, nearest ?pose.")

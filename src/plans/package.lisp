@@ -32,4 +32,5 @@
    #:access-container #:close-container #:transport-from-container
    ;; carrier-locations.lisp
    #:*carrier-slots* #:*slot-clearance* #:carrier-location-generator
-   #:carrier-free-slot-poses #:*carrier-edge-clearance* #:carrier-edge-pose))
+   #:carrier-free-slot-poses #:*carrier-edge-clearance* #:carrier-edge-pose
+   #:carrier-edge-near #:carrier-edge-location-generator))

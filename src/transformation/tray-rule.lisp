@@ -35,7 +35,7 @@
 ;;;
 ;;; Where the tray goes: a tray held by its rim goes down at a table's edge,
 ;;; so its target is (a location (carrier-edge-near ?pose) (for ?tray)),
-;;; resolved in each run's world (carrier-placement.lisp): the edge, nearest
+;;; resolved in each run's world (pp-plans:carrier-edge-near): the edge, nearest
 ;;; ?pose, of the surface under it, ?pose being where the tray would bring
 ;;; its places, taken in order, closest to the targets (least squares),
 ;;; turned like the first target.  The objects then stand on the tray a few

@@ -1,4 +1,4 @@
-;;;; Tests of src/plans/carrier-locations.lisp: places on a tray, delivering onto it, and the tray's place at a table's edge.
+;;;; Tests of src/plans/carrier-locations.lisp: places on a tray, delivering onto it, and the tray's place at a table's edge, near a pose.
 
 (in-package #:cram-xform.plans.tests)
 
@@ -53,6 +53,22 @@
       (is (< (abs (- 1.6d0 (cl-tf:y (cl-tf:origin pose)))) 1d-9))
       ;; The tray's +x, its rim grasp's approach, points away from the corridor.
       (is (< (cl-tf:x (cl-tf:rotate (cl-tf:orientation pose) (cl-tf:make-3d-vector 1 0 0))) -0.99d0)))))
+
+(test a-carrier-goes-down-at-the-edge-of-the-surface-under-the-pose
+  (with-plan-world (:tray)
+    (let* ((?near (cl-tf:make-pose-stamped "map" 0d0 (cl-tf:make-3d-vector -0.93d0 1.42d0 0.88d0)
+                                           (cl-tf:make-identity-rotation)))
+           (pose (desig:reference (desig:a location (carrier-edge-near ?near)))))
+      (is (cl-tf:v= (cl-tf:origin (pp-plans:carrier-edge-pose :tray "kitchen_island_surface" -0.93d0 1.42d0))
+                    (cl-tf:origin pose))
+          "the island is the surface whose edge is nearest")
+      (is (< (abs (- 1.42d0 (cl-tf:y (cl-tf:origin pose)))) 1d-9))
+      (let* ((?tray (desig:an object (type tray)))
+             (?far (cl-tf:make-pose-stamped "map" 0d0 (cl-tf:make-3d-vector 1.5d0 0.3d0 0.88d0)
+                                            (cl-tf:make-identity-rotation)))
+             (counter-pose (desig:reference (desig:a location (carrier-edge-near ?far) (for ?tray)))))
+        (is (> (cl-tf:x (cl-tf:origin counter-pose)) 1d0) "a pose over the sink counter: its edge")
+        (is (cl-tf:v= (cl-tf:origin (pp-plans:carrier-edge-near :tray ?far)) (cl-tf:origin counter-pose)))))))
 
 (test objects-delivered-onto-the-tray-travel-with-it-to-the-island
   (with-plan-world (:tray)
