@@ -19,6 +19,7 @@
    #:task-tree-node-parameters
    #:task-tree-node-parent
    #:task-tree-node-children
+   #:task-tree-node-tombstones
    #:task-tree-node-path
    #:task-tree-node-path-part
    #:task-tree-node-status

@@ -85,6 +85,10 @@ one; the default tree of the functions that take a path.")
 first; the newest one runs instead of the original code."
    task-tree-node-parent "The parent of NODE, NIL for a tree's root."
    task-tree-node-children "The children of NODE, in the order they run."
+   task-tree-node-tombstones "The calls of NODE's code that structural edits
+removed from NODE or moved away from it, the newest first, each as (form
+. ordinal): when NODE runs, the ORDINAL-th call (from 1) its code makes of
+FORM is skipped.  A node an edit placed leaves none where it goes."
    task-tree-node-status "The status of NODE: :created, :running, :succeeded,
 :failed or :evaporated."
    task-tree-node-result "The first value NODE's code returned when it last succeeded."

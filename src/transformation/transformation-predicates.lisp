@@ -14,10 +14,12 @@
 
 (defun subtree-untouched-p (node)
   "True when no node of NODE's subtree has a code replacement, was placed by
-an edit, or was changed by an applied rule."
+an edit, lost a call to an edit (removed or moved away, by a rule or not), or
+was changed by an applied rule."
   (cpl:map-task-tree (lambda (each)
                        (when (or (cpl:task-tree-node-code-replacements each)
                                  (cpl:task-tree-node-inserted-p each)
+                                 (cpl:task-tree-node-tombstones each)
                                  (transformed-task-p each))
                          (return-from subtree-untouched-p nil)))
                      node)
@@ -26,7 +28,8 @@ an edit, or was changed by an applied rule."
 (prolog:def-prolog-primitive without-transformation (task)
   "TASK is as its plan ran it: it was reached by its tree's latest run, and
 neither it nor a node below it has a code replacement, was placed by an
-edit, or was changed by an applied rule."
+edit, lost a call to an edit (removed or moved away), or was changed by an
+applied rule."
   (and (node-p task)
        (not (cpl:task-tree-p task))
        (not (cpl:stale-task-tree-node-p task))

@@ -97,6 +97,24 @@ and no two nodes share a path."
                                     (cpl:task-tree-node-children (transport-node 1)))))
       (is (consistent-tree-p tree)))))
 
+(test removed-and-moved-away-calls-are-readable-as-tombstones-of-their-old-parent
+  (fresh-tree 'transport-all)
+  (run-transport-all)
+  (let ((cup (transport-node 0))
+        (milk (transport-node 1)))
+    (is (null (cpl:task-tree-node-tombstones cup)))
+    (let ((delivering (transport-step 0 1)))
+      (cpl:remove-task-node delivering)
+      (is (equal (list (cons exe:*perform-form* 2)) (cpl:task-tree-node-tombstones cup))
+          "the second perform of the cup's transport"))
+    (let ((fetching-milk (transport-step 1 0)))
+      (cpl:move-task-node fetching-milk cup)
+      (is (equal (list (cons exe:*perform-form* 1)) (cpl:task-tree-node-tombstones milk)))
+      (is (= 1 (length (cpl:task-tree-node-tombstones cup))) "none where the moved node went")
+      (cpl:move-task-node fetching-milk milk)
+      (is (= 1 (length (cpl:task-tree-node-tombstones cup)))
+          "a node an edit placed leaves none when it moves on"))))
+
 (test removing-a-whole-subtree-skips-its-call
   (let ((tree (fresh-tree 'transport-all)))
     (run-transport-all)

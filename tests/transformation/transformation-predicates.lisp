@@ -46,6 +46,17 @@
                 "the transport its delivery left has no replacement and nothing inserted below")
       (is-false (holds-p '(without-transformation ?t) '?t second)))))
 
+(test without-transformation-sees-edits-made-outside-apply-rules
+  (with-fixture-plan (fixture-transports *four-transports*)
+    (destructuring-bind (first second third &rest others) (fixture-transport-nodes)
+      (declare (ignore others))
+      (cpl:remove-task-node (second (cpl:task-tree-node-children first)))
+      (is-false (holds-p '(without-transformation ?t) '?t first) "its delivery was removed")
+      (cpl:move-task-node (first (cpl:task-tree-node-children second)) third)
+      (is-false (holds-p '(without-transformation ?t) '?t second) "its fetch was moved away")
+      (is-false (holds-p '(without-transformation ?t) '?t third) "a node was moved in")
+      (is-true (holds-p '(without-transformation ?t) '?t (fourth (fixture-transport-nodes)))))))
+
 (test task-precedes-follows-the-order-tasks-run-in
   (with-fixture-plan (fixture-transports *four-transports*)
     (destructuring-bind (first second &rest others) (fixture-transport-nodes)
