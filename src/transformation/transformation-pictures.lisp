@@ -7,80 +7,20 @@
 ;;; top.  So the pictures are cut at a depth below the top-level plan (by
 ;;; default its actions and their steps, as the thesis' Figures 3.7 to 3.10
 ;;; draw them), each cut node saying how many nodes it holds; with no depth,
-;;; the whole tree is drawn by the language layer's DOT export.
+;;; the whole tree.  The language layer's DOT export draws them.
 
 (defparameter *picture-depth* 2
   "How many levels below the top-level plan's node the pictures draw, or NIL for all.")
 
-(defun dot-text (text)
-  "TEXT quoted for a DOT string."
-  (with-output-to-string (out)
-    (loop for character across text
-          do (case character
-               (#\" (write-string "\\\"" out))
-               (#\\ (write-string "\\\\" out))
-               (#\Newline (write-string "\\n" out))
-               (t (write-char character out))))))
-
-(defun node-colour (node)
-  "The fill colour of NODE's status, as the language layer's pictures fill it."
-  (case (cpl:task-tree-node-status node)
-    (:succeeded "palegreen")
-    (:failed "salmon")
-    (:running "gold")
-    (:evaporated "khaki")
-    (t "white")))
-
-(defun write-cut-tree-dot (tree depth stream)
-  "Write TREE as a DOT digraph to STREAM, down to DEPTH levels below its
-top-level plan's node: each node labelled with `cpl:task-tree-node-label' and
-its status, double-bordered with a code replacement, dashed when an edit
-placed it, grey when the latest run did not reach it, and a cut node with the
-number of nodes below it."
-  (let ((next-id 0))
-    (format stream "digraph task_tree {~%  node [shape=box, style=\"rounded,filled\", fontname=\"Helvetica\"];~%")
-    (labels ((draw (node level parent-id)
-               (let ((id (incf next-id))
-                     (children (cpl:task-tree-node-children node))
-                     (cut (and (>= level (1+ depth)) (cpl:task-tree-node-children node))))
-                 (format stream "  n~d [label=\"~a\", fillcolor=\"~a\"~:[~;, peripheries=2~]~
-                                 ~:[~;, style=\"rounded,filled,dashed\"~]~
-                                 ~:[~;, fontcolor=\"grey50\", color=\"grey50\"~]];~%"
-                         id
-                         (dot-text (format nil "~a~%~(~a~)~:[~;~%replaced~]~:[~;~%(inserted)~]~@[~%~:d node~:p below~]"
-                                           (cpl:task-tree-node-label node)
-                                           (cpl:task-tree-node-status node)
-                                           (cpl:task-tree-node-code-replacements node)
-                                           (cpl:task-tree-node-inserted-p node)
-                                           (and cut (1- (cpl:task-tree-size node)))))
-                         (node-colour node)
-                         (cpl:task-tree-node-code-replacements node)
-                         (cpl:task-tree-node-inserted-p node)
-                         (and (plusp level) (cpl:stale-task-tree-node-p node)))
-                 (when parent-id
-                   (format stream "  n~d -> n~d;~%" parent-id id))
-                 (unless cut
-                   (dolist (child children)
-                     (draw child (1+ level) id))))))
-      (draw tree 0 nil))
-    (format stream "}~%")))
-
 (defun save-tree-picture (tree directory name depth)
-  "Write TREE, cut at DEPTH (NIL: whole), as NAME.dot and NAME.svg into
-DIRECTORY; returns the two pathnames."
+  "Write TREE, cut DEPTH levels below its top-level plan's node (NIL:
+whole), as NAME.dot and NAME.svg into DIRECTORY; returns the two pathnames."
   (let ((dot (merge-pathnames (make-pathname :name name :type "dot") directory))
-        (svg (merge-pathnames (make-pathname :name name :type "svg") directory)))
-    (if depth
-        (with-open-file (stream dot :direction :output :if-exists :supersede :if-does-not-exist :create)
-          (write-cut-tree-dot tree depth stream))
-        (cpl:save-task-tree-dot tree dot))
-    (multiple-value-bind (output error-output status)
-        (uiop:run-program (list "dot" "-Tsvg" "-o" (uiop:native-namestring svg) (uiop:native-namestring dot))
-                          :output :string :error-output :string :ignore-error-status t)
-      (declare (ignore output))
-      (unless (zerop status)
-        (error "dot could not draw ~a into ~a (exit status ~d): ~a" dot svg status error-output)))
-    (list dot svg)))
+        (svg (merge-pathnames (make-pathname :name name :type "svg") directory))
+        ;; The plan's node is one level below the tree's root.
+        (max-depth (and depth (1+ depth))))
+    (list (cpl:save-task-tree-dot tree dot :max-depth max-depth)
+          (cpl:save-task-tree-svg tree svg :max-depth max-depth))))
 
 (defun plan-file-name (top-level-name)
   "The name of the files of the plan TOP-LEVEL-NAME (or of a task tree), in lower case."

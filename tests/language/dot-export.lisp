@@ -56,6 +56,27 @@
       (cpl:call-as-task '(say) '(say text) #'identity (list "a \"quoted\" \\ word")))
     (is (dot-accepts-p (cpl:task-tree-dot-string tree)))))
 
+(test pictures-stop-at-the-depth-asked-for-saying-how-much-they-leave-out
+  (cram-xform.tests:with-temporary-directory (directory)
+    (let ((tree (fresh-tree 'three-transports)))
+      (with-performing () (three-transports))
+      (let ((dot (cpl:task-tree-dot-string tree :max-depth 1)))
+        (is (dot-accepts-p dot))
+        (is (= 2 (count-matches "[label=" dot)) "the root and the plan")
+        (is (= 1 (count-matches " -> " dot)))
+        (is (search "top-level three-transports\\nsucceeded\\n3 nodes below\"" dot)))
+      (is (= 5 (count-matches "[label=" (cpl:task-tree-dot-string tree :max-depth 2))))
+      (is (null (search "nodes below" (cpl:task-tree-dot-string tree :max-depth 2))) "leaves hide nothing")
+      (let ((subtree (cpl:task-tree-dot-string (top-level-node 'three-transports))))
+        (is (= 4 (count-matches "[label=" subtree)) "a node's subtree")
+        (is (= 3 (count-matches " -> " subtree)))
+        (is (dot-accepts-p subtree)))
+      (is (search "3 nodes below" (uiop:read-file-string
+                                   (cpl:save-task-tree-svg tree (merge-pathnames "cut.svg" directory) :max-depth 1))))
+      (is (= 2 (count-matches "[label=" (uiop:read-file-string
+                                         (cpl:save-task-tree-dot tree (merge-pathnames "cut.dot" directory)
+                                                                 :max-depth 1))))))))
+
 (test svg-is-drawn-through-dot
   (cram-xform.tests:with-temporary-directory (directory)
     (fresh-tree 'three-transports)
