@@ -129,6 +129,7 @@ built-ins."
                (:file "handlers")
                (:file "fact-groups")
                (:file "query")
+               (:file "query-check")
                (:file "library")))
 
 (defsystem "cram-xform/designators"
@@ -426,6 +427,7 @@ Prolog and rewriting its own plans with transformation rules."
                (:file "handlers")
                (:file "fact-groups")
                (:file "query")
+               (:file "query-check")
                (:file "library")))
 
 (defsystem "cram-xform/tests/designators"

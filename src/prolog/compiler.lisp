@@ -285,12 +285,18 @@ query or a goal called at run time may not."
                                         :goal goal))
           predicate))))
 
+(defvar *call-recorder* nil
+  "NIL, or a function that compiling a call calls with the predicate, the
+number of arguments and the goal, for `check-query'.")
+
 (defun compile-call (compilation goal next)
   "The goal closure calling the predicate of GOAL."
   (let* ((predicate (goal-predicate compilation goal))
          (builders (map 'simple-vector (lambda (argument) (compile-term-builder compilation argument))
                         (rest goal)))
          (arity (length builders)))
+    (when *call-recorder*
+      (funcall *call-recorder* predicate arity goal))
     (lambda (machine)
       (let ((frame (machine-frame machine))
             ;; Clauses keep the vector (in the choicepoint of their

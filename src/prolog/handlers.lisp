@@ -60,6 +60,7 @@ says how it was defined."
                   (error 'predicate-arity-error :name name :arity arity
                                                 :expected (arity-description minimum maximum))))
               (funcall (the function function) arguments))
+            (predicate-arity-range predicate) (cons minimum maximum)
             (predicate-definer predicate) (list definer documentation)
             (predicate-kind predicate) :lisp))
     functor))

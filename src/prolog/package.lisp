@@ -5,7 +5,7 @@
   (:nicknames #:prolog #:cram-prolog)
   (:export
    ;; queries
-   #:prolog #:map-solutions #:do-solutions
+   #:prolog #:map-solutions #:do-solutions #:check-query
    ;; rules and facts
    #:def-fact-group #:<- #:remove-fact-group
    ;; predicates written in Lisp

@@ -88,13 +88,15 @@ and VARIADIC the clauses taking any number of arguments from some arity on.
 For :lisp, FUNCTION takes the vector of a call's arguments (which it must
 read at once and not keep: the machine reuses it) and returns NIL
 (failure), a generator of solutions, or anything else (one solution);
-DEFINER says what defined it."
+ARITY-RANGE is (minimum . maximum) of the arguments it takes (maximum NIL:
+no limit); DEFINER says what defined it."
   (name "" :type simple-string)
   (kind :undefined)
   (groups '())
   (indexes #() :type simple-vector)
   (variadic '())
   (function nil)
+  (arity-range nil)
   (definer nil))
 
 (defmethod print-object ((predicate predicate) stream)

@@ -11,7 +11,7 @@
   ((query :initarg :query :reader invalid-applicability-query-query
           :documentation "The query given.")
    (cause :initarg :cause :reader invalid-applicability-query-cause
-          :documentation "The Prolog error compiling the query signalled, or NIL."))
+          :documentation "The Prolog error checking the query signalled, or NIL."))
   (:report (lambda (condition stream)
              (format stream "The applicability query of the transformation rule ~s does not ~
                              compile: ~:[it must be a goal, a list (functor argument ...)~;~:*~a~]~%query: ~s"
@@ -19,7 +19,8 @@
                      (invalid-applicability-query-cause condition)
                      (invalid-applicability-query-query condition))))
   (:documentation "A rule was registered with a query that is no goal, does
-not parse, or calls a predicate that is not defined."))
+not parse, or calls (directly or through the clauses it reaches) a predicate
+that is not defined for the number of arguments it is given."))
 
 (define-condition missing-transformation-function (transformation-rule-error)
   ((reason :initarg :reason :reader missing-transformation-function-reason
@@ -66,7 +67,7 @@ takes the input schema and the top-level plan's name."))
       (documentation 'invalid-applicability-query-query 'function)
       "The query the invalid-applicability-query CONDITION was signalled for."
       (documentation 'invalid-applicability-query-cause 'function)
-      "The Prolog error compiling the query signalled, or NIL when the query was no goal at all."
+      "The Prolog error checking the query signalled, or NIL when the query was no goal at all."
       (documentation 'missing-transformation-function-reason 'function)
       "What is wrong with the rule's function, a string."
       (documentation 'no-recorded-task-tree-top-level-name 'function)

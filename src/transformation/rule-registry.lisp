@@ -88,11 +88,13 @@ whether it takes any number more (&rest, &body or &key count as that)."
              (:optional (incf optional))))))))
 
 (defun check-applicability-query (name query)
-  "Signal `invalid-applicability-query' unless QUERY is a goal that compiles:
-it parses and calls only defined predicates.  Nothing is proved."
+  "Signal `invalid-applicability-query' unless QUERY is a goal that can run:
+it parses and calls, directly or through the clauses it reaches, only
+defined predicates with numbers of arguments they take (prolog:check-query).
+Nothing is proved."
   (unless (and (consp query) (alexandria:proper-list-p query))
     (error 'invalid-applicability-query :rule name :query query :cause nil))
-  (handler-case (prolog:prolog `(and (fail) ,query))
+  (handler-case (prolog:check-query query)
     (prolog:prolog-error (condition)
       (error 'invalid-applicability-query :rule name :query query :cause condition))))
 

@@ -133,5 +133,9 @@
       (check '(and (true) 5) 'prolog:prolog-syntax-error)
       (check '("task" ?x) 'prolog:prolog-syntax-error)
       (check '(no-such-predicate ?x) 'prolog:undefined-predicate)
-      (check '(and (true) (not (no-such-predicate ?x))) 'prolog:undefined-predicate))
+      (check '(and (true) (not (no-such-predicate ?x))) 'prolog:undefined-predicate)
+      ;; Defined predicates called with a number of arguments they do not take.
+      (check '(task-targets-nearby ?a ?b) 'prolog:predicate-arity-error)
+      (check '(and (top-level-name ?name) (task-transporting-siblings ?name ?first ?second))
+             'prolog:undefined-predicate))
     (is (null (plt:transformation-rules)) "nothing was registered")))
