@@ -358,6 +358,14 @@ peak heap while enumerating all solutions."
           (figure (format nil "thesis' both-hands predicate, all ~:d solutions, best of 3 (s)" count)
                   best "s" "< 1 s at 10^5")
           (figure "  its first run (s)" first "s")))
+      ;; A later run of the plan in its tree, as a transformed plan runs
+      ;; again: the index is kept current by the run or rebuilt by the first
+      ;; query after it.
+      (let ((transport-count (max 1 (round (- node-count 2) *nodes-per-transport*))))
+        (sb-ext:gc :full t)
+        (figure "a later run of the plan in its tree (CPU)"
+                (precise-seconds-of (lambda () (synthetic-pick-and-place transport-count))) "s")
+        (figure "first transporting action, first query after it (ms)" (* 1000 (first-transport-seconds)) "ms"))
       (when peak
         (multiple-value-bind (count seconds)
             (count-solutions '(task synthetic-pick-and-place nil ?node))

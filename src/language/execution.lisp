@@ -193,15 +193,18 @@ first right after the cursor, where it is when things run as they did."
   (loop for (tombstone-form . tombstone-ordinal) in (task-tree-node-tombstones parent)
         thereis (and (= ordinal tombstone-ordinal) (form-equal form tombstone-form))))
 
-(defun record-code (node sexp function parameters)
-  "Record SEXP, FUNCTION and PARAMETERS as NODE's original code."
+(defun record-code (node sexp function parameters &optional task-tree)
+  "Record SEXP, FUNCTION and PARAMETERS as NODE's original code.  With
+TASK-TREE, NODE was part of it before: its observers hear of parameters that
+changed."
   (let ((code (task-tree-node-code node)))
     (if code
         (setf (code-sexp code) sexp
-              (code-function code) function
-              (code-parameters code) parameters)
-        (setf (task-tree-node-code node)
-              (make-code :sexp sexp :function function :parameters parameters)))))
+              (code-function code) function)
+        (setf (task-tree-node-code node) (make-code :sexp sexp :function function)))
+    (if task-tree
+        (change-task-tree-node-parameters node parameters task-tree)
+        (setf (code-parameters (task-tree-node-code node)) parameters))))
 
 (defun frame-child-cell (frame form sexp function parameters)
   "The cell of the child the next call of FORM in FRAME runs as, its code
@@ -214,7 +217,7 @@ recorded."
                         (find-code-child-cell frame form ordinal))))
     (cond (old-cell
            (setf (frame-cursor frame) old-cell)
-           (record-code (car old-cell) sexp function parameters)
+           (record-code (car old-cell) sexp function parameters (frame-tree frame))
            old-cell)
           ((and (not (frame-fresh frame)) (tombstoned-p parent form ordinal))
            nil)

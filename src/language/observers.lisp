@@ -14,6 +14,9 @@
 ;;;   :node-removed        NODE and its subtree are about to leave the tree (still in place)
 ;;;   :node-moving         NODE and its subtree are about to move (still at the old place)
 ;;;   :node-moved          NODE and its subtree have moved (now at the new place)
+;;;   :parameters-changing NODE's parameters are about to change (still the old ones)
+;;;   :parameters-changed  NODE's parameters changed: a later run called it with other
+;;;                        arguments, or they were set (the resolved designator of a goal)
 ;;;   :run-started         the root NODE's top-level plan starts a run
 ;;;   :run-finished        the root NODE's top-level plan ended a run
 ;;;   :tree-removed        the root NODE's tree was removed from the named trees
@@ -70,3 +73,35 @@ when nobody observes."
   (alexandria:once-only (task-tree)
     `(when (or *task-tree-observers* (and ,task-tree (task-tree-observers ,task-tree)))
        (call-observers ,task-tree ,event ,node))))
+
+;;; Parameters.  A node keeps the arguments of the call that reached it last;
+;;; when they change, observers that file the node by them (the reasoning
+;;; layer's index, by designator) hear of it before and after.
+
+(defun same-elements-p (list other)
+  "True when the lists LIST and OTHER hold the same objects (EQ), in order."
+  (loop for tail = list then (cdr tail)
+        for other-tail = other then (cdr other-tail)
+        while (and tail other-tail)
+        always (eq (car tail) (car other-tail))
+        finally (return (and (null tail) (null other-tail)))))
+
+(defun change-task-tree-node-parameters (node parameters &optional (task-tree (task-tree-node-root node)))
+  "Record PARAMETERS as NODE's, telling TASK-TREE's observers when they are
+not the same objects as before."
+  (let ((code (or (task-tree-node-code node)
+                  (setf (task-tree-node-code node) (make-code)))))
+    (if (same-elements-p (code-parameters code) parameters)
+        (setf (code-parameters code) parameters)
+        (progn
+          (notify task-tree :parameters-changing node)
+          (setf (code-parameters code) parameters)
+          (notify task-tree :parameters-changed node)))
+    parameters))
+
+(defun (setf task-tree-node-parameters) (parameters node)
+  "Make PARAMETERS the arguments NODE is recorded with, for instance the
+resolved designator of a goal node; a node an edit placed runs on them.  The
+observers of NODE's tree hear :parameters-changing and :parameters-changed
+when PARAMETERS are other objects than before."
+  (change-task-tree-node-parameters node parameters))

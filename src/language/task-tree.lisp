@@ -151,15 +151,6 @@ calling it."
   (let ((code (task-tree-node-code node)))
     (and code (code-parameters code))))
 
-(defun (setf task-tree-node-parameters) (parameters node)
-  "Make PARAMETERS the arguments NODE is recorded with, for instance the
-resolved designator of a goal node; a node an edit placed runs on them."
-  (let ((code (task-tree-node-code node)))
-    (if code
-        (setf (code-parameters code) parameters)
-        (setf (task-tree-node-code node) (make-code :parameters parameters)))
-    parameters))
-
 (defun task-tree-node-root (node)
   "The root of the task tree NODE belongs to, NIL when NODE has been removed."
   (loop for current = node then (task-tree-node-parent current)

@@ -16,11 +16,18 @@
 ;;; kept current by an observer of the tree: a node added at the end of the
 ;;; tree order (as every node of a run is, in a tree growing by its first
 ;;; run) is simply appended.  Anything else (a later run, which may record
-;;; new designators in old nodes; a structural edit; a node added elsewhere)
-;;; makes the index stale, and the next query rebuilds it with one walk over
-;;; the tree.  A tree that never ran here (a loaded trace) is indexed by the
-;;; first query.  The index holds no reference to its tree, so that a tree
-;;; nobody keeps goes away with its index.
+;;; new designators in old nodes; a node given other parameters, which may
+;;; be another designator; a structural edit; a node added elsewhere) makes
+;;; the index stale, and the next query rebuilds it with one walk over the
+;;; tree.  Keeping it current through a later run instead (told of each
+;;; node's parameters before and after they change, refiling the node when
+;;; its designator's descriptions differ, inserting new nodes at their place
+;;; in tree order) was measured: on a 10^5-node tree the later run took 25%
+;;; longer, as long as it and the rebuild together, and a later run that no
+;;; query follows (as a transformed plan's runs in an evaluation) would pay
+;;; for it for nothing.  A tree that never ran here (a loaded trace) is
+;;; indexed by the first query.  The index holds no reference to its tree,
+;;; so that a tree nobody keeps goes away with its index.
 
 (defconstant +child-table-threshold+ 32
   "From how many children on a node's children are found by path part through
@@ -134,15 +141,16 @@ order; otherwise make INDEX stale."
             (setf (task-tree-index-valid index) nil))))))
 
 (defun note-task-tree-event (index event node)
-  "Keep INDEX current on EVENT about NODE in its tree."
-  (sb-thread:with-mutex ((task-tree-index-lock index))
-    (case event
-      (:node-added (note-node-added index node))
-      (:run-started
-       (when (cpl:task-tree-node-children node)
-         (setf (task-tree-index-valid index) nil)))
-      ((:node-inserted :node-removed :node-moving :node-moved)
-       (setf (task-tree-index-valid index) nil)))))
+  "Keep INDEX current on EVENT about NODE in its tree; the other events (a
+status, a code replacement) do not concern it."
+  (case event
+    (:node-added
+     (sb-thread:with-mutex ((task-tree-index-lock index))
+       (note-node-added index node)))
+    ((:run-started :parameters-changed :node-inserted :node-removed :node-moving :node-moved)
+     (unless (and (eq event :run-started) (null (cpl:task-tree-node-children node)))
+       (sb-thread:with-mutex ((task-tree-index-lock index))
+         (setf (task-tree-index-valid index) nil))))))
 
 (defun install-task-tree-index (tree)
   "Make an index for TREE and let an observer of TREE keep it current."

@@ -86,7 +86,7 @@ plan or one of its nodes meanwhile signals `rule-ran-plan'."
       (cpl:with-task-tree-observer
           ((lambda (event node)
              (case event
-               ((:code-replaced :replacement-removed :node-added) (note node))
+               ((:code-replaced :replacement-removed :node-added :parameters-changed) (note node))
                ((:node-inserted :node-removed :node-moving)
                 (note node)
                 (note (cpl:task-tree-node-parent node)))

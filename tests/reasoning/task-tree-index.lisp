@@ -52,6 +52,19 @@
     (is (= 2 (length (nodes-of-type tree :transporting))))
     (is (equal (all-nodes-of-type tree :fetching) (nodes-of-type tree :fetching)))))
 
+(test a-node-given-another-designator-makes-the-index-stale
+  (with-three-transports (tree)
+    (let ((milk (second (transport-nodes tree))))
+      (setf (cpl:task-tree-node-parameters milk) (cpl:task-tree-node-parameters milk))
+      (is-true (index-valid-p tree) "the same designator again changes nothing")
+      (setf (cpl:task-tree-node-parameters milk)
+            (list (desig:an action (type transporting) (object (desig:an object (type bowl)))
+                            (location (desig:a location (on "CounterTop") (name "elsewhere"))))))
+      (is-false (index-valid-p tree))
+      (is (equal (list milk) (coerce (cram-xform.reasoning:tasks-with-object tree :transporting '((:type :bowl)))
+                                     'list)))
+      (is (equalp #() (cram-xform.reasoning:tasks-with-object tree :transporting '((:type :milk))))))))
+
 (test a-loaded-trace-is-indexed-by-its-first-query
   (with-three-transports (tree)
     (cram-xform.tests:with-temporary-directory (directory)

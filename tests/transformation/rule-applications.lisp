@@ -23,6 +23,16 @@
           "the moved note and the parent it left and joined")
       (is (equal (list application) (plt:rule-applications 'fixture-notes))))))
 
+(test a-rule-that-gives-a-node-other-parameters-changed-it
+  (with-fixture-plan (fixture-notes '(:a :b))
+    (plt:register-transformation-rule quiet-notes-rule '(untransformed-note ?note))
+    (let ((notes (cpl:task-tree-node-children (plan-node 'fixture-notes)))
+          (application (nth-value 1 (plt:apply-rules 'fixture-notes))))
+      (is (equal (list (first notes)) (plt:rule-application-changed-nodes application)))
+      (is-true (plt:transformed-task-p (first notes)))
+      (is (eq 'quiet-notes-rule (plt:apply-rules 'fixture-notes)) "the other note is untransformed")
+      (is (null (plt:apply-rules 'fixture-notes))))))
+
 (test applications-are-listed-oldest-first-per-task-tree
   (with-fixture-plan (fixture-notes '(:a :b))
     (register-shout-notes-rule)

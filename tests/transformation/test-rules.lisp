@@ -6,6 +6,8 @@
 ;;; swap places, by moving the first after the second.
 ;;; shout-notes-rule: the first note no rule touched is noted loudly, by a
 ;;; code replacement that performs its designator with (:loud note).
+;;; quiet-notes-rule: the first note no rule touched is given a designator
+;;; of its own, noting :quiet.
 ;;; idle-rule: applies to any plan and changes nothing.
 
 (prolog:def-fact-group transformation-test-rules ()
@@ -44,6 +46,11 @@
   "Give the note at ?note (first solution of INPUT-SCHEMA) the code replacement `loud-note'."
   (cpl:replace-task-code '(loud-note ?designator) #'loud-note
                          (path-node top-level-name (cut:var-value '?note (cut:lazy-car input-schema)))))
+
+(defun quiet-notes-rule (input-schema top-level-name)
+  "Give the note at ?note (first solution of INPUT-SCHEMA) a quiet designator of its own."
+  (let ((node (path-node top-level-name (cut:var-value '?note (cut:lazy-car input-schema)))))
+    (setf (cpl:task-tree-node-parameters node) (list (fixture-action :type :noting :note :quiet)))))
 
 (defun idle-rule (input-schema top-level-name)
   "Change nothing."
