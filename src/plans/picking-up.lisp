@@ -25,16 +25,6 @@ nothing yet."
   (let ((data (desig:reference ?object)))
     (values (desig:object-type data) (desig:object-pose data))))
 
-;;; The opening-gripper motion opens the gripper fully, and a full opening makes
-;;; the lower finger of the tray's rim grasp hit the counter under the tray.
-;;; Until the grippers process module can open a gripper to a given width,
-;;; picking-up narrows the opened gripper by setting its finger joint in the
-;;; world, as part of the opening.
-
-(defun narrow-gripper-opening (arm type grasp)
-  "Narrow ARM's opened gripper to the pre-grasp opening of TYPE's GRASP."
-  (cram-xform.robot:set-gripper-opening (plan-robot) arm (pre-grasp-opening type grasp)))
-
 (defun pick-up (?object ?arm ?grasp)
   "Pick up the object ?OBJECT (a resolved object designator) with ?ARM by the
 grasp ?GRASP (a grasp name of its type): open the gripper (as wide as the
@@ -47,8 +37,10 @@ arm's ik-failure, for the caller to try another grasp or base pose.  Returns
   (multiple-value-bind (type pose) (object-type-and-pose ?object)
     (destructuring-bind (pre-grasp grasp &rest lift) (cram-xform.robot:grasp-poses type ?grasp pose)
       (declare (ignore lift))
-      (exe:perform (desig:a motion (type opening-gripper) (gripper ?arm)))
-      (narrow-gripper-opening ?arm type ?grasp)
+      ;; Fully open, the lower finger of the tray's rim grasp would hit the
+      ;; counter under the tray.
+      (let ((?width (pre-grasp-opening type ?grasp)))
+        (exe:perform (desig:a motion (type opening-gripper) (gripper ?arm) (position ?width))))
       (exe:perform (arm-tcp-motion ?arm (pose-in-map pre-grasp)))
       (exe:perform (arm-tcp-motion ?arm (pose-in-map grasp) ?object))
       (cpl:with-failure-handling

@@ -205,22 +205,41 @@ object held, or NIL."
   "What ROBOT's grippers hold, as an alist (arm . object name)."
   (mapcar (lambda (entry) (cons (car entry) (btr:name (cdr entry)))) (held-objects robot)))
 
-(defun move-gripper (action arms object)
+(defun gripper-width (action width)
+  "WIDTH, the opening a gripper motion of ACTION asks for (NIL: none), checked:
+only opening takes one, between closed and fully open."
+  (when width
+    (unless (and (eq action :open) (realp width)
+                 (<= *gripper-closed-position* width *gripper-open-position*))
+      (cpl:fail 'common-fail:designator-error
+                :designator (motion-context-designator (current-motion))
+                :description (if (eq action :open)
+                                 (format nil "A gripper opens to between ~,3f and ~,3f m, not ~s"
+                                         *gripper-closed-position* *gripper-open-position* width)
+                                 (format nil "Only opening a gripper takes a (position ~s)" width))))
+    (coerce width 'double-float)))
+
+(defun move-gripper (action arms object &optional width)
   "Carry out ACTION (:open, :close or :grip) with the projected robot's
 grippers ARMS (:left, :right or both), both at once.  :open lets go of what
-they hold (object-unstable when it does not stand still); :close closes them,
+they hold (object-unstable when it does not stand still) and opens them
+fully, or to WIDTH metres between the finger tips; :close closes them,
 holding what is between the fingers (OBJECT, a designator or name, preferred);
 :grip does the same but fails with gripper-closed-completely when a gripper
 closes on nothing.  Returns the objects held, as an alist (arm . object)."
   (let ((robot (projected-robot))
         (arms (gripper-arms arms))
-        (preferred (preferred-object object)))
+        (preferred (preferred-object object))
+        (width (gripper-width action width)))
     (ecase action
       (:open
        (let ((unstable (loop for arm in arms
                              for (released stable) = (multiple-value-list (let-go robot arm))
-                             when (and released (not stable)) collect released)))
-         (motion-done (gripper-motion-duration) :arms arms :held (held-names robot))
+                             when (and released (not stable)) collect released
+                             do (when width
+                                  (set-gripper-opening robot arm width)))))
+         (motion-done (gripper-motion-duration) :arms arms :held (held-names robot)
+                                                :position (or width *gripper-open-position*))
          (when unstable
            (cpl:fail 'common-fail:object-unstable
                      :object (btr:name (first unstable))

@@ -15,7 +15,9 @@
 ;;;   (a motion (type looking) (frame "link-name"))            (move-head :frame ...)
 ;;;   (a motion (type looking) (direction forward))            (move-head :direction ...)
 ;;;   (a motion (type detecting) (object ?object-designator))  (detect ?current-designator)
-;;;   (a motion (type opening-gripper) (gripper ?arm-or-arms)) (move-gripper :open ...)
+;;;   (a motion (type opening-gripper) (gripper ?arm-or-arms) [(position ?width)])
+;;;                                                            (move-gripper :open ...)
+;;;     ?width: the opening in metres between the finger tips (by default fully open).
 ;;;   (a motion (type closing-gripper) (gripper ?arm-or-arms)) (move-gripper :close ...)
 ;;;   (a motion (type gripping) (gripper ?arm) [(object ?obj)]) (move-gripper :grip ...)
 ;;;     (arm ?arm) may stand for (gripper ?arm); ?arm-or-arms is :left, :right
@@ -50,14 +52,16 @@
     (desig-prop ?designator (:object ?object))
     (current-designator ?object ?current-object))
 
-  (prolog:<- (desig:motion-grounding ?designator (move-gripper ?action ?arms ?object))
+  (prolog:<- (desig:motion-grounding ?designator (move-gripper ?action ?arms ?object ?width))
     (desig-prop ?designator (:type ?type))
     (member (?type ?action) ((:opening-gripper :open) (:closing-gripper :close)
                              (:gripping :grip)))
     (once (or (desig-prop ?designator (:gripper ?arms))
               (desig-prop ?designator (:arm ?arms))))
     (once (or (desig-prop ?designator (:object ?object))
-              (equal ?object nil))))
+              (equal ?object nil)))
+    (once (or (desig-prop ?designator (:position ?width))
+              (equal ?width nil))))
 
   (prolog:<- (desig:motion-grounding ?designator (move-tcp ?left-pose ?right-pose
                                                            ?collision-mode ?collision-object))

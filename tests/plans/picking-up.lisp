@@ -25,7 +25,11 @@
           (is (eq (world-object :cup-1) (pp-plans:held-object :right)))
           (is (> (cl-tf:z (cl-tf:origin (btr:pose (world-object :cup-1)))) (+ start-z 0.02d0)))
           (is (equal '((:picking-up (:opening-gripper) (:moving-tcp) (:moving-tcp) (:gripping) (:moving-tcp)))
-                     (action-outline tree))))))))
+                     (action-outline tree)))
+          (let ((opening (first (cram-xform.robot:task-tree-motion-records tree :type :opening-gripper))))
+            (is (= (pp-plans:pre-grasp-opening :cup ?grasp)
+                   (cram-xform.robot:motion-record-property opening :position))
+                "the gripper opened through its process module only as wide as the grasp needs")))))))
 
 (test picking-up-where-the-arm-cannot-reach-fails-with-an-ik-failure
   (with-plan-world (:counter)

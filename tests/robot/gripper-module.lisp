@@ -51,6 +51,25 @@
                                     (first (robot:task-tree-motion-records (current-tree) :type :gripping))
                                     :held))))))
 
+(test a-gripper-opens-to-the-width-asked-for
+  (with-projection (world)
+    (let ((robot robot:*projected-robot*))
+      (exe:perform (desig:a motion (type opening-gripper) (gripper (:left :right)) (position 0.05d0)))
+      (is (= 0.05d0 (btr:joint-state robot (robot:gripper-joint :left))))
+      (is (= 0.05d0 (btr:joint-state robot (robot:gripper-joint :right))))
+      (gripper-motion :opening-gripper :left)
+      (is (= robot:*gripper-open-position* (btr:joint-state robot (robot:gripper-joint :left))) "fully by default")
+      (is (equal (list 0.05d0 robot:*gripper-open-position*)
+                 (mapcar (lambda (record) (robot:motion-record-property record :position))
+                         (robot:task-tree-motion-records (current-tree) :type :opening-gripper)))
+          "each opening is recorded with its width")
+      (dolist (width '(0.5d0 -0.01d0 wide))
+        (let ((?width width))
+          (signals common-fail:designator-error
+            (exe:perform (desig:a motion (type opening-gripper) (gripper :left) (position ?width))))))
+      (signals common-fail:designator-error
+        (exe:perform (desig:a motion (type closing-gripper) (gripper :left) (position 0.05d0)))))))
+
 (test closing-on-nothing-signals-gripper-closed-completely
   (with-projection (world)
     (gripper-motion :opening-gripper :left)
