@@ -6,9 +6,10 @@
 ;;; solve searches the torso's range, the second keeps the height found, or
 ;;; the other way round), checks the resulting configuration for collisions
 ;;; and sets the joints; the objects the grippers hold move with them.  The
-;;; collision mode says what the robot may touch: :avoid-all nothing,
-;;; :allow-hand the moving grippers may touch the collision object (any item
-;;; when none is given), :allow-all anything.  moving-arm-joints sets joints
+;;; collision mode says what the robot and the objects it carries may touch:
+;;; :avoid-all nothing, :allow-hand the moving grippers may touch the
+;;; collision object (any item when none is given), and that object, when
+;;; held, anything (it is being lifted or put down), :allow-all anything.  moving-arm-joints sets joints
 ;;; directly (:park is the parked pose) and fails when the robot would collide.
 
 (def-process-module arms (move-tcp move-arm-joints)

@@ -32,16 +32,22 @@ put them back afterwards."
              (arm-joint-names arm)))))
 
 (defun configuration-collisions (robot joint-states &key allowed-collisions (world (btr:world robot)))
-  "The collisions (robot-link object object-link) of the btr ROBOT with the other
-objects of WORLD when its joints are at JOINT-STATES, leaving out what
-ALLOWED-COLLISIONS allows (see btr:robot-collisions) and the objects attached
-to ROBOT."
+  "The collisions of the btr ROBOT, and of the objects it carries (held, or
+on a held tray), with the other objects of WORLD when its joints are at
+JOINT-STATES: lists (robot-link object object-link) and (carried-object
+object NIL), leaving out what ALLOWED-COLLISIONS allows: its entries
+(robot-link object-name object-link) as btr:robot-collisions reads them,
+and (carried-object-name object-name) for carried objects (T in either
+place for any)."
   (with-joint-states (robot joint-states)
     (let ((attached (mapcar (lambda (name) (btr:find-object name world))
                             (btr:attached-objects robot))))
-      (remove-if (lambda (collision) (member (second collision) attached))
-                 (btr:robot-collisions robot :allowed-collisions allowed-collisions
-                                             :world world)))))
+      (append (remove-if (lambda (collision) (member (second collision) attached))
+                         (btr:robot-collisions robot :allowed-collisions allowed-collisions
+                                                     :world world))
+              (loop for (carried other) in (carried-object-collisions robot)
+                    unless (allowed-carried-collision-p allowed-collisions carried other)
+                      collect (list carried other nil))))))
 
 (defun reachable-p (robot arm goal-pose &key seed torso allowed-collisions
                                           (attempts *collision-free-attempts*))
@@ -65,9 +71,13 @@ torso joints) and NIL; or NIL, the reason (:out-of-reach, :joint-limits,
     (values nil :collision collisions)))
 
 (defun gripper-allowed-collisions (arm object)
-  "Allowed collisions letting ARM's gripper links touch OBJECT (an object or a name)."
+  "Allowed collisions letting ARM's gripper links touch OBJECT (an object or a
+name), and OBJECT, when it is held, touch anything: it is the object being
+grasped, lifted or put down, which touches what it stands on.  The other
+objects the robot carries may touch nothing."
   (let ((name (if (symbolp object) object (btr:name object))))
-    (mapcar (lambda (link) (list link name)) (gripper-links arm))))
+    (cons (list name t)
+          (mapcar (lambda (link) (list link name)) (gripper-links arm)))))
 
 (defun grasp-configurations (robot arm type grasp object-pose &key object torso)
   "The joint states taking ARM's tool frame through the pre-grasp, grasp and

@@ -28,6 +28,19 @@ other than ROBOT and what it carries, as lists (carried-object other-object)."
                        unless (member other ours)
                          collect (list object other)))))
 
+(defun allowed-carried-collision-p (allowed-collisions carried other)
+  "True when an entry (carried-name other-name) of ALLOWED-COLLISIONS, T in
+either place matching anything, lets the carried object CARRIED touch OTHER.
+Entries naming a robot link (a string) or an object's link are about the
+robot's links, not about what it carries."
+  (flet ((matches (pattern object)
+           (or (eq pattern t) (eql pattern (btr:name object)))))
+    (some (lambda (entry)
+            (destructuring-bind (first second &optional (link t)) entry
+              (and (eq link t) (not (stringp first))
+                   (matches first carried) (matches second other))))
+          allowed-collisions)))
+
 (defun robot-world-collisions (robot &key (allowed-collisions (floor-allowed-collisions)))
   "What ROBOT and the objects it carries collide with, standing as it stands:
 a list of descriptions (strings) of the objects and links hit, each once,

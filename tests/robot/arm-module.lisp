@@ -59,6 +59,24 @@
       (signals common-fail:designator-error
         (exe:perform (desig:a motion (type moving-tcp) (right-pose ?goal) (collision-mode sometimes)))))))
 
+(test a-held-cup-may-not-be-moved-into-the-counter-unless-it-is-the-object-being-put-down
+  (with-projection (world :robot-pose (base-pose 0.75d0 0.6d0) :seed 6)
+    (let* ((cup (robot:spawn-object :cup :cup (counter-pose :cup 1.4d0 0.45d0)))
+           (?cup cup)
+           (grasp (second (robot:grasp-poses :cup :front (btr:pose cup))))
+           ;; The tool 3 cm lower: the cup's bottom in the counter, the fingers above it.
+           (?sunk (cl-tf:make-pose (cl-tf:v- (cl-tf:origin grasp) (cl-tf:make-3d-vector 0 0 0.03d0))
+                                   (cl-tf:orientation grasp))))
+      (pick-up :right :cup cup)
+      (is (eq cup (robot:gripper-object robot:*projected-robot* :right)))
+      (let ((lifted (robot:tool-frame-pose robot:*projected-robot* :right)))
+        (signals common-fail:ik-failure
+          (exe:perform (desig:a motion (type moving-tcp) (right-pose ?sunk) (collision-mode avoid-all))))
+        (is (cl-tf:pose= lifted (robot:tool-frame-pose robot:*projected-robot* :right) 1d-9 1d-9)))
+      (exe:perform (desig:a motion (type moving-tcp) (right-pose ?sunk)
+                            (collision-mode allow-hand) (collision-object ?cup)))
+      (is (< (cl-tf:pose-distance ?sunk (robot:tool-frame-pose robot:*projected-robot* :right)) 1d-3)))))
+
 (test parking-and-setting-arm-joints
   (with-projection (world :robot-pose (base-pose 0.75d0 0.6d0))
     (let ((robot robot:*projected-robot*)
