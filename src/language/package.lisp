@@ -40,6 +40,7 @@
    #:task-tree #:task-tree-p #:make-task-tree #:task-tree-name #:task-tree-run-count
    #:*task-tree*
    #:make-path-part
+   #:canonical-task-path
    #:parse-path-part
    #:map-task-tree
    #:flatten-task-tree

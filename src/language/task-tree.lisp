@@ -206,10 +206,22 @@ top-level plan's `(top-level name)' last.  The root's path is NIL."
                   (form-equal (task-tree-node-form child) form)))
            (task-tree-node-children node)))
 
+(defun canonical-task-path (path)
+  "PATH with its last part, the top-level plan's, written `(top-level name)':
+the thesis and CRAM write that part as `(name)', as in
+(task-specific-action my-top-level ((my-top-level)) ...)."
+  (let ((top-level-part (first (last path))))
+    (if (and (consp top-level-part)
+             (null (rest top-level-part))
+             (symbolp (first top-level-part)))
+        (append (butlast path) (list (list 'top-level (first top-level-part))))
+        path)))
+
 (defun task-tree-node (path &optional (task-tree *task-tree*))
-  "The node of TASK-TREE at PATH (read from right to left), or NIL."
+  "The node of TASK-TREE at PATH (read from right to left), or NIL.  The
+top-level plan's part may be written `(name)' for `(top-level name)'."
   (let ((node task-tree))
-    (dolist (path-part (reverse path) node)
+    (dolist (path-part (reverse (canonical-task-path path)) node)
       (multiple-value-bind (form call-number) (parse-path-part path-part)
         (setf node (find-child-by-path-part node form call-number))
         (unless node

@@ -271,10 +271,12 @@ a list of (form . child)."
                    children)))))
 
 (defun task-at-path (tree path)
-  "The node of TREE at PATH (read from right to left; NIL is the root), or NIL."
+  "The node of TREE at PATH (read from right to left; NIL is the root), or NIL.
+The top-level plan's part may be written `(name)', as the thesis does."
   (if (null path)
       tree
-      (let ((index (query-task-tree-index tree)))
+      (let ((index (query-task-tree-index tree))
+            (path (cpl:canonical-task-path path)))
         (sb-thread:with-mutex ((task-tree-index-lock index))
           (or (gethash path (task-tree-index-nodes-by-path index))
               (let ((node tree))

@@ -24,6 +24,16 @@
     (is (eq tree (cpl:task-tree-node '() tree)))
     (is (null (cpl:task-tree-node '((transport :call 9) (cpl:top-level transport-all)) tree)))))
 
+(test the-top-level-part-of-a-path-may-be-written-as-the-thesis-does
+  (let ((tree (fresh-tree 'transport-all)))
+    (with-performing () (transport-all '(:cup :milk)))
+    (is (equal '((transport :call 2) (cpl:top-level transport-all))
+               (cpl:canonical-task-path '((transport :call 2) (transport-all)))))
+    (is (eq (transport-node 1) (cpl:task-tree-node '((transport :call 2) (transport-all)) tree)))
+    (is (eq (cpl:task-tree-node '((cpl:top-level transport-all)) tree)
+            (cpl:task-tree-node '((transport-all)) tree)))
+    (is (null (cpl:task-tree-node '((no-such-plan)) tree)))))
+
 (test walks-visit-parents-before-children-in-order
   (let ((tree (fresh-tree 'transport-all)))
     (with-performing () (transport-all '(:cup :milk)))

@@ -52,6 +52,12 @@
       (is (null (solutions '(task-transporting-action three-transports ((no such part)) ?_ ?_))))
       (is (null (solutions '(task-transporting-action no-such-plan nil ?_ ?_)))))))
 
+(test the-thesis-path-of-the-top-level-plan-finds-its-transports
+  (with-three-transports (tree)
+    (is (equal (transport-nodes tree)
+               (values-of '?task '(task-specific-action three-transports ((three-transports))
+                                   :transporting ?task ?_))))))
+
 (test task-type-reads-the-action-type
   (with-three-transports (tree)
     (is (equal '(:transporting) (values-of '?type '(task-type ?t ?type) `((?t . ,(first (transport-nodes tree)))))))
