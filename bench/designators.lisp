@@ -82,12 +82,21 @@ that VALIDATOR (a validator's name) rejects."
                                         (cl-tf:make-identity-rotation))))
     (desig:a location (visible-for pr2) (location (desig:a location (pose ?pose))))))
 
+(defun validators-of-other-layers ()
+  "The location validators in use that layers above this one registered (the
+robot layer's reachability and visibility checks)."
+  (remove (find-package '#:cram-xform.designators) (desig:location-validators)
+          :key #'symbol-package))
+
 (define-benchmark location-designator-solutions (:layer :designators)
-  (format t "~&  Without the robot layer's reachability (IK) and visibility validators,
-  which are not registered yet: base poses are checked for the PR2's collisions
-  only; placements for the objects on the counter.~%")
+  (format t "~&  The designators layer's own resolution.  Disabled here, the validators
+  of other layers: ~{~(~a~)~^, ~}.
+  Base poses are checked for the PR2's collisions only, placements for the
+  objects on the counter; the robot layer's benchmark measures its validators.~%"
+          (validators-of-other-layers))
   (call-with-scene
    (lambda ()
+     (let ((desig:*disabled-location-validators* (validators-of-other-layers)))
      (flet ((report (label make-designator count)
               (multiple-value-bind (rate first) (solutions-per-second make-designator count)
                 (figure (format nil "~a: solutions" label) rate "/s")
@@ -96,7 +105,8 @@ that VALIDATOR (a validator's name) rejects."
        (report "on the sink counter (for milk)" #'sink-counter-for-milk 50)
        (report "reachable-for the cup" #'reachable-cup 20)
        (report "visible-for the counter" #'visible-counter 20)
-       (let ((desig:*disabled-location-validators* '(desig:base-collision-validator)))
+       (let ((desig:*disabled-location-validators* (cons 'desig:base-collision-validator
+                                                          desig:*disabled-location-validators*)))
          (report "reachable-for, no collision check" #'reachable-cup 20))
        (figure "reachable-for candidates in collision"
                (* 100 (rejected-share #'reachable-cup 'desig:base-collision-validator 200)) "%")
@@ -111,4 +121,4 @@ that VALIDATOR (a validator's name) rejects."
                                      do (desig:base-collision-validator
                                          designator (desig:reference designator)))))
                             200))
-                 "ms"))))))
+                 "ms")))))))
