@@ -21,7 +21,7 @@ the seeds of SHARD) into the directory OUT: samples.csv, summary.json,
 report.md, a box plot PNG per plotted metric and the figures of the
 experiment's figures function; print its table on STREAM
 (NIL: no table).  Returns the `experiment-summary'."
-  (let* ((out (ensure-directories-exist (uiop:ensure-directory-pathname out)))
+  (let* ((out (ensure-directories-exist (output-directory out)))
          (runs (stored-runs store (experiment-name experiment)
                             :variants (experiment-variants experiment)
                             :seeds (shard-seeds (experiment-seeds experiment) shard)))

@@ -27,7 +27,7 @@ property list: :out (OUT, a directory pathname; by default OUT), :workers
   (let ((shard (environment-value "SHARD")))
     (when shard
       (parse-shard shard))
-    (list :out (uiop:ensure-directory-pathname
+    (list :out (output-directory
                 (uiop:parse-native-namestring (or (environment-value "OUT") out)))
           :workers (or (environment-integer "WORKERS" 0) workers)
           :shard shard

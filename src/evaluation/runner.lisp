@@ -174,7 +174,7 @@ when given, is called from the runner's threads as (ON-EVENT :worker-started
                                             (- (length samples) (length missing))
                                             progress-stream)
                              on-event
-                             (merge-pathnames "logs/" (uiop:ensure-directory-pathname out)))))
+                             (merge-pathnames "logs/" (output-directory out)))))
     (when missing
       ;; Compiled here first, so that the workers only load.
       (let ((*compile-verbose* nil) (*compile-print* nil))
@@ -189,7 +189,7 @@ when given, is called from the runner's threads as (ON-EVENT :worker-started
 
 (defun run-store-file (out)
   "The run store's file in the directory OUT."
-  (merge-pathnames "runs.sqlite" (uiop:ensure-directory-pathname out)))
+  (merge-pathnames "runs.sqlite" (output-directory out)))
 
 (defun run-experiment (experiment &key (out #p"results/") (workers 2) shard
                                        (progress-stream *error-output*) on-event
@@ -201,7 +201,7 @@ write its reports into OUT and print its table on REPORT-STREAM.  Runs stored
 by an earlier, interrupted call are not run again.  ON-EVENT is as for
 `run-missing-samples'.  Returns the experiment's summary (see
 `summarize-experiment') and, as second value, how many samples it ran."
-  (let ((out (uiop:ensure-directory-pathname out)))
+  (let ((out (output-directory out)))
     (ensure-directories-exist out)
     (with-run-store (store (run-store-file out))
       (let ((ran (run-missing-samples experiment store :workers workers :shard shard :out out
@@ -228,7 +228,7 @@ the seeds of SHARD), into OUT/<name>/, and the reports covering them all into
 OUT: report.md, summary.json and samples.csv (with a first column naming the
 experiment); print their tables on REPORT-STREAM (NIL: none).  Returns the
 summaries."
-  (let* ((out (uiop:ensure-directory-pathname out))
+  (let* ((out (output-directory out))
          (summaries (loop for experiment in experiments
                           collect (write-reports experiment store
                                                  (experiment-directory experiment out)
@@ -255,7 +255,7 @@ does, all into the one store OUT/runs.sqlite, and write each one's reports into
 OUT/<name>/; then OUT/report.md, OUT/summary.json and OUT/samples.csv cover
 them all, and their tables are printed on REPORT-STREAM.  Returns the
 summaries."
-  (let ((out (uiop:ensure-directory-pathname out))
+  (let ((out (output-directory out))
         (names (mapcar #'experiment-name experiments)))
     (unless (= (length names) (length (remove-duplicates names :test #'string=)))
       (experiment-error "run-experiments: the experiment names ~s are not distinct." names))

@@ -276,7 +276,7 @@ each in DIRECTORY/figures/<variant>/."
   (loop for variant in variants
         append (variant-figures scenario variant recording-seed seed
                                 (merge-pathnames (format nil "figures/~a/" variant)
-                                                 (uiop:ensure-directory-pathname directory)))))
+                                                 (output-directory directory)))))
 
 ;;; The experiment.
 

@@ -104,7 +104,7 @@ experiment's summary."
                                                      :test #'string=)
                                           :samples samples :seed seed
                                           :recording-seed recording-seed))
-         (out (uiop:ensure-directory-pathname out))
+         (out (output-directory out))
          (summary (run-experiment experiment :out out :workers workers :shard shard
                                              :on-event on-event
                                              :progress-stream progress-stream
@@ -123,7 +123,7 @@ again resumes); write each experiment's reports into OUT/<experiment>/ and
 OUT/report.md, OUT/summary.json, OUT/samples.csv and the comparison with the
 thesis, OUT/thesis-comparison.md, printing the tables on REPORT-STREAM.  This
 is what `make run' calls.  Returns the summaries."
-  (let* ((out (uiop:ensure-directory-pathname out))
+  (let* ((out (output-directory out))
          (summaries (run-experiments (thesis-experiments :samples samples :seed seed
                                                          :recording-seed recording-seed)
                                      :out out :workers workers :shard shard
@@ -184,13 +184,13 @@ scenario experiment it then holds into OUT (one experiment) or OUT/<name>/
 (several, with the combined report.md, summary.json and samples.csv), and the
 comparison with the thesis.  This is what `make merge' calls.  Returns the
 number of runs added and, as a second value, the summaries."
-  (let ((out (uiop:ensure-directory-pathname out))
+  (let ((out (output-directory out))
         (files (mapcar (lambda (source)
                          (let ((path (uiop:parse-native-namestring source)))
                            (if (uiop:directory-pathname-p path)
                                (run-store-file path)
                                (or (and (uiop:file-exists-p path) path)
-                                   (run-store-file (uiop:ensure-directory-pathname path))))))
+                                   (run-store-file (output-directory path))))))
                        sources)))
     (unless sources
       (experiment-error "merge-evaluations: there is nothing to merge (no sources given)."))

@@ -26,7 +26,9 @@ set, and restore them afterwards."
   (call-with-environment
    '(("OUT" . nil) ("WORKERS" . nil) ("SHARD" . nil) ("SAMPLES" . "200") ("SEED" . nil))
    (lambda ()
-     (is (equal (list :out #p"results/" :workers 2 :shard nil :samples 200 :seed 1)
+     ;; The default OUT, results/, is under the current directory.
+     (is (equal (list :out (merge-pathnames "results/" (uiop:getcwd)) :workers 2 :shard nil
+                      :samples 200 :seed 1)
                 (cram-xform.evaluation:run-options-from-environment))))))
 
 (test malformed-run-options-name-their-variable
