@@ -76,6 +76,16 @@ not outlive a query."
 when they unify.  The bindings are undone when the prover backtracks."
   (machine-unify *machine* lhs rhs))
 
+(defun unify-value (term value)
+  "Inside a primitive: unify the term TERM with VALUE, Lisp data that holds no
+logic variable (a task path, a designator, a number), as `unify-terms' does;
+when TERM is an unbound variable, the binding is marked so that reading a
+solution returns VALUE as it is instead of walking it."
+  (let ((term (deref term)))
+    (if (logic-variable-p term)
+        (bind *machine* term value t)
+        (machine-unify *machine* term value))))
+
 (defun list-solutions (list function)
   "Inside a primitive: a generator with one solution per element of LIST
 (a lazy list is forced only as far as it is used) for which FUNCTION,

@@ -31,8 +31,11 @@
                            (:conc-name lvar-)
                            (:copier nil))
   "A Prolog variable of a running query.  SERIAL orders variables by their
-creation, NAME is the query's ?symbol for the variables of the query itself."
+creation, NAME is the query's ?symbol for the variables of the query itself.
+VALUE-GROUND-P is true when VALUE is Lisp data a predicate written in Lisp
+gave, which holds no logic variable, so that reading a solution need not walk it."
   (value +unbound+)
+  (value-ground-p nil)
   (serial 0 :type fixnum :read-only t)
   (name nil :read-only t))
 
@@ -141,10 +144,12 @@ the vector: the same one each time for MACHINE and ARITY."
     (replace new-trail trail)
     (setf (machine-trail machine) new-trail)))
 
-(defun bind (machine variable value)
+(defun bind (machine variable value &optional ground-p)
   "Bind the unbound VARIABLE to VALUE, trailing the binding when VARIABLE is
-older than MACHINE's newest choicepoint."
-  (setf (lvar-value variable) value)
+older than MACHINE's newest choicepoint.  GROUND-P says VALUE holds no
+logic variable."
+  (setf (lvar-value variable) value
+        (lvar-value-ground-p variable) ground-p)
   (when (< (lvar-serial variable) (machine-boundary machine))
     (when (= (machine-trail-top machine) (length (machine-trail machine)))
       (grow-trail machine))
@@ -159,8 +164,10 @@ older than MACHINE's newest choicepoint."
     (declare (fixnum top mark))
     (loop while (> top mark)
           do (decf top)
-             (setf (lvar-value (svref trail top)) +unbound+
-                   (svref trail top) 0))
+             (let ((variable (svref trail top)))
+               (setf (lvar-value variable) +unbound+
+                     (lvar-value-ground-p variable) nil
+                     (svref trail top) 0)))
     (setf (machine-trail-top machine) top)))
 
 (defun machine-unify (machine lhs rhs)

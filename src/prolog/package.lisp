@@ -10,7 +10,7 @@
    #:def-fact-group #:<- #:remove-fact-group
    ;; predicates written in Lisp
    #:def-prolog-handler #:def-prolog-primitive
-   #:unify-terms #:unbound-variable-p #:resolved-term #:term-pattern #:ground-term-p
+   #:unify-terms #:unify-value #:unbound-variable-p #:resolved-term #:term-pattern #:ground-term-p
    #:list-solutions #:vector-solutions #:candidate-solutions #:running-query
    ;; unification of patterns under binding sets, for handlers
    #:unify #:unify-p

@@ -14,7 +14,13 @@ FUNCTION returns for it, FUNCTION being called on the unbound variables.
 Parts that do not change are shared, and walking them allocates nothing."
   (declare (optimize speed) (function function))
   (labels ((walk (term)
-             (let ((term (deref term)))
+             ;; A variable bound to Lisp data is not walked further: that
+             ;; data holds no logic variable (see `unify-value').
+             (loop while (and (logic-variable-p term) (not (eq (lvar-value term) +unbound+)))
+                   do (when (lvar-value-ground-p term)
+                        (return-from walk (lvar-value term)))
+                      (setf term (lvar-value term)))
+             (let ((term term))
                (cond ((logic-variable-p term) (funcall function term))
                      ((consp term) (walk-list term))
                      (t term))))

@@ -80,7 +80,7 @@ NIL and NIL."
 
 (prolog:def-prolog-primitive task-full-path (task path)
   "PATH is the path of the task tree node TASK."
-  (cond ((node-p task) (prolog:unify-terms path (indexed-task-path task)))
+  (cond ((node-p task) (prolog:unify-value path (indexed-task-path task)))
         ((and (prolog:unbound-variable-p task) (bound-p path))
          (let* ((path (prolog:term-pattern path))
                 (tree (path-task-tree path))
@@ -98,7 +98,7 @@ is the node at PATH, in the tree of TOP-LEVEL (by default the one PATH ends in).
            (let ((node (task-at-path tree path)))
              (and node (prolog:unify-terms task node))))
           ((and (node-p task) (or (null tree) (eq tree (cpl:task-tree-node-root task))))
-           (prolog:unify-terms path (indexed-task-path task))))))
+           (prolog:unify-value path (indexed-task-path task))))))
 
 (prolog:def-prolog-primitive task (top-level path task)
   "TASK is a node of the tree of TOP-LEVEL under (or at) PATH, in tree order."
@@ -213,7 +213,7 @@ its designator)."
 
 (prolog:def-prolog-primitive task-result (task result)
   "RESULT is what TASK returned when it last succeeded."
-  (and (node-p task) (prolog:unify-terms result (cpl:task-tree-node-result task))))
+  (and (node-p task) (prolog:unify-value result (cpl:task-tree-node-result task))))
 
 (defmacro define-time-predicate (name reader what)
   "Define the predicate NAME, (NAME ?task ?time) or (NAME ?top-level ?task

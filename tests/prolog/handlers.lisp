@@ -87,3 +87,27 @@
   (signals prolog:fact-group-conflict
     (prolog:def-prolog-primitive not (goal)
       (prolog:unbound-variable-p goal))))
+
+(prolog:def-prolog-primitive test-primitive-path-of (index path)
+  "PATH is the INDEX-th of two Lisp paths, bound through unify-value."
+  (let ((paths '(((goal (perform ?designator) :call 2) (top-level plan))
+                 ((goal (perform ?designator)) (top-level plan)))))
+    (prolog:list-solutions (alexandria:iota 2)
+                           (lambda (candidate)
+                             (and (prolog:unify-terms index candidate)
+                                  (prolog:unify-value path (nth candidate paths)))))))
+
+(test a-value-bound-as-lisp-data-unifies-as-any-term-and-comes-back-as-it-is
+  ;; Both paths come back, the ?designator in them as data.
+  (is (equal '(((goal (perform ?designator) :call 2) (top-level plan))
+               ((goal (perform ?designator)) (top-level plan)))
+             (values-of '?path '(test-primitive-path-of ?_ ?path))))
+  ;; Inside a bigger term of the query.
+  (is (equal '((((goal (perform ?designator)) (top-level plan)) done))
+             (values-of '?pair '(and (test-primitive-path-of 1 ?path) (== ?pair (?path done))))))
+  ;; A partly bound term is unified with the value, not overwritten.
+  (is (equal '(0) (values-of '?index '(test-primitive-path-of ?index ((goal ?form :call 2) . ?_)))))
+  (is (equal '((goal (perform ?designator) :call 2) (goal (perform ?designator)))
+             (values-of '?part '(test-primitive-path-of ?_ (?part ?_)))))
+  ;; Backtracking unbinds it: the second branch sees ?path free.
+  (is (equal '(3) (values-of '?path '(or (and (test-primitive-path-of 0 ?path) fail) (== ?path 3))))))
