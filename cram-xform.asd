@@ -168,6 +168,7 @@ Lisp-side indexes."
   :serial t
   :components ((:file "package")
                (:file "task-designators")
+               (:file "task-facts")
                (:file "task-tree-index")
                (:file "tree-predicates")
                (:file "action-predicates")))
@@ -464,6 +465,7 @@ Prolog and rewriting its own plans with transformation rules."
   :serial t
   :components ((:file "package")
                (:file "task-designators")
+               (:file "task-facts")
                (:file "task-tree-index")
                (:file "tree-predicates")
                (:file "action-predicates")))

@@ -95,7 +95,8 @@ not the same objects as before."
         (setf (code-parameters code) parameters)
         (progn
           (notify task-tree :parameters-changing node)
-          (setf (code-parameters code) parameters)
+          (setf (code-parameters code) parameters
+                (task-tree-node-derived-data node) nil)
           (notify task-tree :parameters-changed node)))
     parameters))
 

@@ -33,6 +33,7 @@
    #:task-tree-node-started-wall-time
    #:task-tree-node-ended-wall-time
    #:task-tree-node-motions
+   #:task-tree-node-derived-data
    #:task-tree-node-inserted-p
    #:task-tree-node-root
    #:task-tree-node-ancestor-p

@@ -47,7 +47,8 @@ parent's code calling it.")
   (%created-wall-time 0d0 :type double-float)
   (%started-wall-time 0d0 :type double-float)
   (%ended-wall-time 0d0 :type double-float)
-  (motions '()))
+  (motions '())
+  (derived-data nil))
 
 (defstruct (task-tree (:include task-tree-node)
                       (:constructor %make-task-tree)
@@ -96,6 +97,12 @@ FORM is skipped.  A node an edit placed leaves none where it goes."
    task-tree-node-run "The number of the tree's run that last reached NODE."
    task-tree-node-motions "The motions the robot layer attached to NODE, in
 the order they happened; opaque to this layer."
+   task-tree-node-derived-data "What another layer worked out from NODE and
+keeps with it (the reasoning layer's facts about the node), NIL when
+nothing; opaque to this layer.  It may depend on NODE's parameters and its
+path: the tree forgets it (sets it to NIL) when NODE's parameters become
+other objects and when an edit moves or removes NODE's subtree, and a trace
+does not save it."
    task-tree-p "True when OBJECT is the root of a task tree."
    task-tree-name "The name of the top-level plan TASK-TREE belongs to."
    task-tree-run-count "How many times TASK-TREE's top-level plan has run."))

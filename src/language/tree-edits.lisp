@@ -104,6 +104,11 @@ runs.  Returns the new node."
   (insert-task-node parent (list name) (apply #'cram-function-code name arguments)
                     :position position :before before :after after))
 
+(defun forget-derived-data (node)
+  "Forget what other layers derived from the nodes of NODE's subtree, whose
+paths an edit changed."
+  (map-task-tree (lambda (each) (setf (task-tree-node-derived-data each) nil)) node))
+
 (defun remove-task-node (node)
   "Remove NODE and its subtree from its task tree: from the next run on, the
 call it stood for is skipped (it returns NIL).  Returns NODE."
@@ -114,6 +119,7 @@ call it stood for is skipped (it returns NIL).  Returns NODE."
     (with-task-tree-lock (tree "remove a node from")
       (notify tree :node-removed node)
       (unlink-child node)
+      (forget-derived-data node)
       node)))
 
 (defun move-task-node (node new-parent &key position before after)
@@ -141,6 +147,7 @@ Returns NODE."
       (let ((index (insertion-index new-parent position before after)))
         (setf (task-tree-node-call-number node) (placed-call-number new-parent node))
         (link-child-at new-parent node index))
+      (forget-derived-data node)
       (notify tree :node-moved node)
       node)))
 

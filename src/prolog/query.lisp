@@ -44,10 +44,14 @@ when it is called.")
             (loop for (symbol . value) in bindings
                   for entry = (assoc symbol variables)
                   always (or (null entry)
-                             (machine-unify machine (svref frame (cdr entry))
-                                            (import-term machine
-                                                         (substitute-vars value bindings)
-                                                         map))))))
+                             (let* ((variable (svref frame (cdr entry)))
+                                    (term (substitute-vars value bindings))
+                                    (imported (import-term machine term map)))
+                               ;; A term without ?symbols is imported as it
+                               ;; is: bound as ground, no solution walks it.
+                               (if (and (eq imported term) (eq (lvar-value variable) +unbound+))
+                                   (bind machine variable term t)
+                                   (machine-unify machine variable imported)))))))
       (setf (machine-goal machine) (and satisfiable (compiled-goal-goal compiled))
             (machine-frame machine) frame)
       (let ((query (make-query source machine frame variables
@@ -71,7 +75,9 @@ variables."
                     for value = (deref variable)
                     unless (eq value variable)
                       collect (cons symbol
-                                    (cond ((consp value) (map-term #'unbound-symbol value))
+                                    ;; From the variable, not its value: a
+                                    ;; value bound as ground is not walked.
+                                    (cond ((consp value) (map-term #'unbound-symbol variable))
                                           ((logic-variable-p value) (unbound-symbol value))
                                           (t value))))))
         (let ((other-bindings (query-other-bindings query)))

@@ -84,10 +84,11 @@ query's tree alive until the next lookup.")
   (multiple-value-bind (tree root) (subtree-root top-level path)
     (cond ((null tree) nil)
           ((node-p task)
-           (let ((task-designator (task-designator task)))
+           (let* ((facts (task-facts task))
+                  (task-designator (task-facts-designator facts)))
              (and task-designator
                   (cpl:task-tree-node-ancestor-p root task)
-                  (prolog:unify-terms type (designator-action-type task-designator))
+                  (prolog:unify-terms type (task-facts-action-type facts))
                   (prolog:unify-terms designator task-designator))))
           ((bound-p task) nil)
           ((and (bound-p type) (not (symbolp type))) nil)
@@ -136,7 +137,7 @@ for the action type TYPE."
 (prolog:def-prolog-primitive task-type (task type)
   "TYPE is the type of the action TASK performed."
   (and (node-p task)
-       (let ((task-type (task-action-type task)))
+       (let ((task-type (task-facts-action-type (task-facts task))))
          (and task-type (prolog:unify-terms type task-type)))))
 
 ;;; Pairs of tasks.
@@ -150,7 +151,7 @@ and its description, returning a vector)."
            (let ((description (funcall describe given))
                  (tree (cpl:task-tree-node-root given)))
              (and description tree
-                  (let ((bucket (funcall candidates tree (task-action-type given) description)))
+                  (let ((bucket (funcall candidates tree (task-facts-action-type (task-facts given)) description)))
                     (prolog:vector-solutions bucket
                                              (lambda (node) (prolog:unify-terms unknown node))
                                              :end (length bucket)))))))
@@ -188,7 +189,7 @@ tasks of the same action type in its tree."
   (flet ((other-of (given unknown)
            (let ((pose (funcall pose-of given))
                  (tree (cpl:task-tree-node-root given))
-                 (type (task-action-type given)))
+                 (type (task-facts-action-type (task-facts given))))
              (and pose tree type
                   (let ((bucket (tasks-of-type tree type)))
                     (prolog:vector-solutions bucket

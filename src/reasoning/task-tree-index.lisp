@@ -7,10 +7,11 @@
 ;;; by action type, by (type . location description) and by (type . object
 ;;; description), each list in tree order (parents before children, children
 ;;; in order), so that answers come in the same order whether the tree is
-;;; live or loaded from a trace.  It also remembers the paths it handed out,
-;;; both ways (by identity: SXHASH looks only a few conses into a path, so
-;;; that all paths that differ in a `:call n' deep inside would share one
-;;; hash), and, for nodes with many children, the children by call number.
+;;; live or loaded from a trace.  It also finds the nodes of the paths it
+;;; handed out (kept with each node's facts, see task-facts.lisp) by the
+;;; path's identity (SXHASH looks only a few conses into a path, so that all
+;;; paths that differ in a `:call n' deep inside would share one hash), and,
+;;; for nodes with many children, the children by call number.
 ;;;
 ;;; A tree's index is made when its top-level plan starts its first run and
 ;;; kept current by an observer of the tree: a node added at the end of the
@@ -66,7 +67,6 @@ holds its last child (NIL when it has none)."
   (by-type (make-hash-table :test 'eq))
   (by-location (make-hash-table :test 'description-equal))
   (by-object (make-hash-table :test 'description-equal))
-  (paths (make-hash-table :test 'eq))
   (nodes-by-path (make-hash-table :test 'eq))
   (child-tables (make-hash-table :test 'eq))
   (spine '()))
@@ -77,8 +77,7 @@ holds its last child (NIL when it has none)."
 (defun clear-task-tree-index (index)
   "Empty INDEX."
   (dolist (table (list (task-tree-index-by-type index) (task-tree-index-by-location index)
-                       (task-tree-index-by-object index) (task-tree-index-paths index)
-                       (task-tree-index-nodes-by-path index)
+                       (task-tree-index-by-object index) (task-tree-index-nodes-by-path index)
                        (task-tree-index-child-tables index)))
     (clrhash table))
   (setf (task-tree-index-spine index) '()))
@@ -235,18 +234,19 @@ OBJECT-DESCRIPTION, in tree order, as a vector the caller must not change."
 ;;; Paths.
 
 (defun indexed-task-path (node)
-  "The path of NODE, remembered by its tree's index (the same list each time:
-callers must not change it)."
-  (let ((tree (cpl:task-tree-node-root node)))
-    (if (null tree)
-        (cpl:task-tree-node-path node)
-        (let ((index (query-task-tree-index tree)))
-          (sb-thread:with-mutex ((task-tree-index-lock index))
-            (let ((paths (task-tree-index-paths index)))
-              (or (gethash node paths)
-                  (let ((path (cpl:task-tree-node-path node)))
-                    (setf (gethash path (task-tree-index-nodes-by-path index)) node
-                          (gethash node paths) path)))))))))
+  "The path of NODE, kept with its facts (the same list each time: callers
+must not change it), by which its tree's index finds NODE again."
+  (let ((facts (task-facts node)))
+    (or (task-facts-path facts)
+        (let ((path (cpl:task-tree-node-path node))
+              (tree (cpl:task-tree-node-root node)))
+          ;; A node removed from its tree has no path to keep.
+          (if (null tree)
+              path
+              (let ((index (query-task-tree-index tree)))
+                (sb-thread:with-mutex ((task-tree-index-lock index))
+                  (setf (gethash path (task-tree-index-nodes-by-path index)) node))
+                (setf (task-facts-path facts) path)))))))
 
 (defun add-to-child-table (table child)
   "Enter CHILD into TABLE, its parent's children by call number, each entry
@@ -278,9 +278,15 @@ The top-level plan's part may be written `(name)', as the thesis does."
       (let ((index (query-task-tree-index tree))
             (path (cpl:canonical-task-path path)))
         (sb-thread:with-mutex ((task-tree-index-lock index))
-          (or (gethash path (task-tree-index-nodes-by-path index))
-              (let ((node tree))
-                (dolist (path-part (reverse path) node)
-                  (setf node (child-by-path-part index node path-part))
-                  (unless node
-                    (return nil)))))))))
+          (let ((nodes-by-path (task-tree-index-nodes-by-path index)))
+            (or (gethash path nodes-by-path)
+                (let ((node tree))
+                  (dolist (path-part (reverse path))
+                    (setf node (child-by-path-part index node path-part))
+                    (unless node
+                      (return-from task-at-path nil)))
+                  ;; A path handed out before the index was last rebuilt.
+                  (let ((facts (cpl:task-tree-node-derived-data node)))
+                    (when (and (task-facts-p facts) (eq (task-facts-path facts) path))
+                      (setf (gethash path nodes-by-path) node)))
+                  node)))))))
