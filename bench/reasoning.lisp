@@ -101,7 +101,13 @@ motions, then FINAL-MOTION."
 ;;; microseconds; and the machine's two cores are shared, so that wall-clock
 ;;; times of longer queries vary by a factor of two from run to run.  Our
 ;;; figures are therefore the processor time the query took (getrusage, to
-;;; the microsecond), and so are SWI-Prolog's (statistics(cputime)).
+;;; the microsecond), and so are SWI-Prolog's (statistics(cputime)).  Even
+;;; that varies up to twofold between runs of one query in one process: the
+;;; kernel's memory monitor (kdamond) pages out heap pages it finds idle and
+;;; clears the page tables' access bits, so a run may fault pages back in or
+;;; walk the page tables more.  The pair queries therefore run five times;
+;;; their figure is the fewest seconds, with the first run and the median
+;;; beside it.
 
 (defun cpu-seconds ()
   "The processor time this process has used, in seconds."
@@ -189,16 +195,16 @@ them, and the seconds it took."
                          (note-heap)))))))
     (values count seconds)))
 
-(defun best-count-solutions (query &key (runs 3))
-  "The number of solutions of QUERY, the fewest processor seconds of RUNS
-runs, and the seconds of the first run."
-  (let ((first nil) (best nil) (count 0))
+(defun best-count-solutions (query &key (runs 5))
+  "The number of solutions of QUERY, and the fewest, the first and the median
+processor seconds of RUNS runs."
+  (let ((count 0) (times '()))
     (dotimes (run runs)
       (multiple-value-bind (run-count seconds) (count-solutions query)
-        (setf count run-count
-              first (or first seconds)
-              best (if best (min best seconds) seconds))))
-    (values count best first)))
+        (setf count run-count)
+        (push seconds times)))
+    (setf times (nreverse times))
+    (values count (reduce #'min times) (first times) (median times))))
 
 (defun count-lazy-solutions (query)
   "The number of solutions of QUERY, walking the lazy list of PROLOG, and the
@@ -338,12 +344,12 @@ peak heap while enumerating all solutions."
         (figure-beside-swi (format nil "all ~:d transporting actions (s)" count) seconds
                            (swi-figure swi "all-transports" 1) "s"))
       (when pairs
-        (multiple-value-bind (count best first)
+        (multiple-value-bind (count best first median)
             (best-count-solutions '(bench-same-location-transports synthetic-pick-and-place ?path ?a ?b))
-          (figure-beside-swi (format nil "all ~:d same-location transport pairs, best of 3 (s)" count)
+          (figure-beside-swi (format nil "all ~:d same-location transport pairs, best of 5 (s)" count)
                              best (swi-figure swi "pairs" 1) "s")
-          (figure "  our first run, SWI-Prolog's first run (s)"
-                  (format nil "~,3f, ~@[~,3f~]" first (swi-figure swi "pairs" 2)) ""))
+          (figure "  our first run and median, SWI-Prolog's first run (s)"
+                  (format nil "~,3f, ~,3f, ~@[~,3f~]" first median (swi-figure swi "pairs" 2)) ""))
         (when (<= transports 1000)
           (multiple-value-bind (count seconds)
               (count-solutions '(bench-same-location-transports-thesis-order
@@ -353,11 +359,11 @@ peak heap while enumerating all solutions."
                 (nth-value 1 (count-lazy-solutions
                               '(bench-same-location-transports synthetic-pick-and-place ?path ?a ?b)))
                 "s")
-        (multiple-value-bind (count best first)
+        (multiple-value-bind (count best first median)
             (best-count-solutions '(bench-transporting-siblings synthetic-pick-and-place ?path ?first ?second))
-          (figure (format nil "thesis' both-hands predicate, all ~:d solutions, best of 3 (s)" count)
+          (figure (format nil "thesis' both-hands predicate, all ~:d solutions, best of 5 (s)" count)
                   best "s" "< 1 s at 10^5")
-          (figure "  its first run (s)" first "s")))
+          (figure "  its first run and median (s)" (format nil "~,3f, ~,3f" first median) "")))
       ;; A later run of the plan in its tree, as a transformed plan runs
       ;; again: the index is kept current by the run or rebuilt by the first
       ;; query after it.
