@@ -14,15 +14,6 @@
 
 (in-package #:cram-xform.evaluation.scenarios.bench)
 
-(defun call-with-temporary-directory (function)
-  "Call FUNCTION with a fresh directory, deleted afterwards."
-  (let ((directory (uiop:ensure-directory-pathname
-                    (format nil "~acram-xform-bench-~36r/" (uiop:temporary-directory)
-                            (random (expt 36 8) (make-random-state t))))))
-    (ensure-directories-exist directory)
-    (unwind-protect (funcall function directory)
-      (uiop:delete-directory-tree directory :validate t :if-does-not-exist :ignore))))
-
 (defun now ()
   "The wall-clock time in seconds."
   (cpl:wall-time))

@@ -18,15 +18,6 @@
   (apply (uiop:find-symbol* '#:random-walk-experiment '#:cram-xform.evaluation.tests)
          arguments))
 
-(defun call-with-temporary-directory (function)
-  "Call FUNCTION with a fresh directory, deleted afterwards."
-  (let ((directory (uiop:ensure-directory-pathname
-                    (format nil "~acram-xform-bench-~36r/" (uiop:temporary-directory)
-                            (random (expt 36 8) (make-random-state t))))))
-    (ensure-directories-exist directory)
-    (unwind-protect (funcall function directory)
-      (uiop:delete-directory-tree directory :validate t :if-does-not-exist :ignore))))
-
 (defun normal-sample (count mean deviation)
   "COUNT values drawn from a normal distribution (Box-Muller)."
   (loop repeat count

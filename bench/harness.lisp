@@ -8,7 +8,9 @@
            #:operations-per-second
            #:seconds-of
            #:resident-memory-mb
-           #:heap-used-mb))
+           #:heap-used-mb
+           #:call-with-temporary-directory
+           #:run-swi-prolog-program))
 
 (in-package #:cram-xform.bench)
 
@@ -73,3 +75,28 @@ operations per second it did, each call counting OPERATIONS-PER-CALL."
 (defun heap-used-mb ()
   "The Lisp heap in use, in MB."
   (/ (sb-kernel:dynamic-usage) 1048576d0))
+
+(defun call-with-temporary-directory (function)
+  "Call FUNCTION with a fresh directory, deleted afterwards."
+  (let ((directory (uiop:ensure-directory-pathname
+                    (format nil "~acram-xform-bench-~36r/" (uiop:temporary-directory)
+                            (random (expt 36 8) (make-random-state t))))))
+    (ensure-directories-exist directory)
+    (unwind-protect (funcall function directory)
+      (uiop:delete-directory-tree directory :validate t :if-does-not-exist :ignore))))
+
+(defun run-swi-prolog-program (program arguments)
+  "Run the SWI-Prolog PROGRAM (a pathname) with ARGUMENTS (strings); what it
+printed, a line (label number...) each, as an alist (label . numbers), or
+NIL (saying why) when swipl is missing or fails."
+  (multiple-value-bind (output error-output status)
+      (uiop:run-program (list* "swipl" (namestring program) arguments)
+                        :output :string :error-output :string :ignore-error-status t)
+    (if (zerop status)
+        (with-input-from-string (in output)
+          (loop for line = (read-line in nil)
+                while line
+                collect (let ((words (uiop:split-string line))
+                              (*read-default-float-format* 'double-float))
+                          (cons (first words) (mapcar #'read-from-string (rest words))))))
+        (progn (format t "~&  swipl failed: ~a~%" error-output) nil))))

@@ -68,19 +68,9 @@ NIL when swipl is missing or fails."
     (ensure-directories-exist program)
     (with-open-file (out program :direction :output :if-exists :supersede)
       (write-string *swi-program* out))
-    (multiple-value-bind (output error-output status)
-        (uiop:run-program (list "swipl" (namestring program) (princ-to-string *reverse-length*)
-                                (princ-to-string *reverse-runs*) (princ-to-string *solution-count*))
-                          :output :string :error-output :string :ignore-error-status t)
-      (if (zerop status)
-          (with-input-from-string (in output)
-            (loop for line = (read-line in nil)
-                  while line
-                  collect (let ((words (uiop:split-string line)))
-                            (cons (first words)
-                                  (let ((*read-default-float-format* 'double-float))
-                                    (read-from-string (second words)))))))
-          (progn (format t "~&  swipl failed: ~a~%" error-output) nil)))))
+    (mapcar (lambda (entry) (cons (car entry) (second entry)))
+            (run-swi-prolog-program program (mapcar #'princ-to-string
+                                                    (list *reverse-length* *reverse-runs* *solution-count*))))))
 
 (define-benchmark prolog-engine (:layer :prolog)
   (let* ((list (loop for index from 1 to *reverse-length* collect index))

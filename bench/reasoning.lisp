@@ -284,20 +284,7 @@ when PAIRS; an alist (label . numbers), or NIL when swipl is missing."
       (with-open-file (out program :direction :output :if-exists :supersede)
         (write-string *swi-program* out))
       (unwind-protect
-           (multiple-value-bind (output error-output status)
-               (uiop:run-program (list "swipl" (namestring program) (namestring facts)
-                                       (if pairs "yes" "no"))
-                                 :output :string :error-output :string :ignore-error-status t)
-             (if (zerop status)
-                 (with-input-from-string (in output)
-                   (loop for line = (read-line in nil)
-                         while line
-                         collect (let ((words (uiop:split-string line)))
-                                   (cons (first words)
-                                         (mapcar (lambda (word) (let ((*read-default-float-format* 'double-float))
-                                                                  (read-from-string word)))
-                                                 (rest words))))))
-                 (progn (format t "~&  swipl failed: ~a~%" error-output) nil)))
+           (run-swi-prolog-program program (list (namestring facts) (if pairs "yes" "no")))
         (delete-file facts)))))
 
 (defun swi-figure (swi label index)

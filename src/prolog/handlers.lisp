@@ -177,23 +177,6 @@ the (variable . ?symbol) pairs handed to a handler; true unless they clash."
         always (or (eq value symbol)
                    (machine-unify machine variable (import-term machine value map)))))
 
-(defun handler-generator (machine solutions exported map)
-  "A generator making, one after the other, the bindings of the binding sets
-in the lazy list SOLUTIONS a handler returned."
-  (let ((cell solutions)
-        (advance nil))
-    (lambda ()
-      (loop
-        (when advance
-          (setf cell (lazy-cdr cell)))
-        (setf advance t)
-        (unless cell
-          (return nil))
-        (let ((mark (machine-trail-top machine)))
-          (if (import-solution machine (car cell) exported map)
-              (return (if (null (cdr cell)) :last t))
-              (undo-trail machine mark)))))))
-
 (defun define-prolog-handler (functor handler minimum maximum documentation)
   "Make HANDLER, a function of a binding set and the call's arguments as
 patterns returning a lazy list of binding sets, the definition of the
@@ -207,7 +190,8 @@ predicate named like FUNCTOR."
             (exported (variable-map-pairs map))
             (solutions (apply handler '() patterns)))
        (when solutions
-         (handler-generator machine solutions exported map))))
+         (list-solutions solutions
+                         (lambda (solution) (import-solution machine solution exported map))))))
    minimum maximum :handler documentation))
 
 (defmacro def-prolog-handler (name (bindings &rest lambda-list) &body body)
