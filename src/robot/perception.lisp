@@ -9,6 +9,14 @@
 ;;; it).  Each object seen is then missed with `*perception-miss-probability*',
 ;;; drawn from *random-state*, in the world's order of objects.  The images
 ;;; are small: they only need enough pixels to tell a fraction.
+;;;
+;;; What an object carries (the objects attached to it, as those put on a
+;;; tray) is part of what the camera sees of it, not something in front of
+;;; it: a tray with a cup on it is still a tray in plain view.  Rendered with
+;;; its load, a tray with three objects on it showed a fifth to a third of
+;;; its pixels and was not found where it stood, so the load is left out of
+;;; the picture while the carrier's visibility is rendered.  Objects that
+;;; merely stand in front of it still hide it.
 
 (def-process-module perception (detect)
   "Carries out detecting motions: finds the objects a designator describes in the camera's view.")
@@ -70,15 +78,35 @@ when it has them; in the world's order."
                           (or (null name) (equal name (btr:name object)))))
                    (btr:objects world))))
 
+(defun call-with-objects-undrawn (objects function)
+  "Call FUNCTION with the bodies of the world OBJECTS left out of every
+rendering (they still collide); they are drawn again afterwards."
+  (flet ((set-drawn (drawn)
+           (dolist (object objects)
+             (loop for body across (btr:object-bodies object)
+                   do (ffi:set-body-visible body drawn)))))
+    (unwind-protect
+         (progn (set-drawn nil)
+                (funcall function))
+      (set-drawn t))))
+
+(defun carrier-visibility-fraction (world camera object)
+  "The fraction of the world OBJECT's pixels CAMERA sees in WORLD, the
+objects it carries (see `carried-objects') not counted as hiding it."
+  (call-with-objects-undrawn
+   (carried-objects object)
+   (lambda ()
+     (btr:object-visibility-percentage (btr:calculate-object-visibility world camera object)))))
+
 (defun visible-objects (designator robot)
   "The objects DESIGNATOR describes that ROBOT's camera sees, as a list of
-(object . fraction seen), in the world's order."
+(object . fraction seen), in the world's order; what an object carries does
+not hide it."
   (let ((world (btr:world robot))
         (camera (perception-camera robot)))
     (loop for object in (described-objects designator world)
           for fraction = (and (in-view-cone-p camera object)
-                              (btr:object-visibility-percentage
-                               (btr:calculate-object-visibility world camera object)))
+                              (carrier-visibility-fraction world camera object))
           when (and fraction (>= fraction *perception-visibility-threshold*))
             collect (cons object fraction))))
 

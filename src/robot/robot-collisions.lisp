@@ -8,7 +8,8 @@
 
 (defun carried-objects (robot)
   "The objects the btr ROBOT carries: those attached to it (held in a gripper)
-and, below them, those attached to those (standing on a held tray)."
+and, below them, those attached to those (standing on a held tray).  ROBOT
+may be any btr object: for a tray, the objects standing on it."
   (let ((world (btr:world robot)))
     (labels ((below (object)
                (loop for name in (btr:attached-objects object)

@@ -94,3 +94,43 @@ half succeeded, in a projected run seeded with SEED."
     (is (some #'identity outcomes))
     (is (notevery #'identity outcomes))
     (is (not (equal outcomes (detection-outcomes 8 24))))))
+
+(defparameter *tray-on-the-counter* '(1.45d0 0.3d0)
+  "Where on the sink counter the perception tests' tray stands, turned by pi/2.")
+
+(defun tray-pose ()
+  "The pose of the perception tests' tray."
+  (destructuring-bind (x y) *tray-on-the-counter*
+    (robot:standing-pose :tray (robot:surface-top-height robot:*sink-counter-top*) x y :yaw (/ pi 2))))
+
+(defun load-tray (tray types)
+  "Stand objects of TYPES in the places 0, 1, ... of the world object TRAY,
+attached to it as the grippers process module attaches what is put on a tray."
+  (loop for type in types
+        for index from 0
+        for object = (robot:spawn-object (intern (format nil "~a-ON-TRAY-~d" type index) :keyword) type
+                                         (robot:object-relative->map (btr:pose tray)
+                                                                     (robot:tray-slot-pose index type)))
+        do (btr:attach-object tray object)))
+
+(defun tray-fraction-seen (world)
+  "The fraction of the tray's pixels the robot's perception camera sees in WORLD, everything drawn."
+  (btr:object-visibility-percentage
+   (btr:calculate-object-visibility world (robot:perception-camera (robot:projected-robot)) :tray-1)))
+
+(test a-tray-is-found-under-what-it-carries
+  ;; Seen from along its row of places, three boxes on the tray hide most of it.
+  (with-projection (world :robot-pose (base-pose 0.27d0 1.02d0 -0.8d0))
+    (let ((tray (robot:spawn-object :tray-1 :tray (tray-pose))))
+      (load-tray tray '(:breakfast-cereal :breakfast-cereal :breakfast-cereal))
+      (look-at (tray-pose))
+      ;; Drawn with its load, too little of the tray shows for perception
+      ;; (this is how perception missed a loaded tray standing in view).
+      (is (< (tray-fraction-seen world) robot:*perception-visibility-threshold*))
+      (is (eq :tray-1 (desig:object-identifier (desig:reference (detect :tray)))))
+      ;; The load is drawn again afterwards: it still hides the tray from
+      ;; other renderings, and is seen itself.
+      (is (< (tray-fraction-seen world) robot:*perception-visibility-threshold*))
+      (is (member (desig:object-identifier (desig:reference (detect :breakfast-cereal)))
+                  '(:breakfast-cereal-on-tray-0 :breakfast-cereal-on-tray-1
+                    :breakfast-cereal-on-tray-2))))))
