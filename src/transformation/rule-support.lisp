@@ -38,17 +38,62 @@ the order they run."
 ;;; run, the locations its first run sampled; so it performs a copy whose
 ;;; location designators are new and unresolved, and each run resolves them
 ;;; in its own world with its own random state.  The node records the copy
-;;; as it runs, so the tree shows what each run did.  Object designators are
-;;; kept: they name the objects, which perception finds anew at every run.
+;;; as it runs, so the tree shows what each run did.
+;;;
+;;; Object designators a rule puts into a plan (the tray, which one node
+;;; searches, replacements fill, and another node fetches and delivers) are
+;;; shared by those nodes: what one of them perceives, the others use.  Yet
+;;; an object designator gathers what a run found out about its object (the
+;;; designators perception equated to it, the object's name and pose), and a
+;;; run must not start out knowing what an earlier run saw.  So each run
+;;; works on a copy of its own: the first use in a run copies the designator
+;;; as the rule made it, and every later use in the same run gets that copy.
+
+(defvar *run-copies* (make-hash-table :test 'eq :weakness :key :synchronized t)
+  "For each object designator a rule put into a plan, its copy for the latest
+run that used it, as (tree run-number . copy).")
+
+(defvar *copy-originals* (make-hash-table :test 'eq :weakness :key :synchronized t)
+  "For each run's copy of an object designator, the designator the rule made.")
+
+(defun renewed-description (designator)
+  "DESIGNATOR's properties whose values are designators, each as (key
+renewed-value) (see `renewed-value')."
+  (loop for (key value) in (desig:properties designator)
+        when (desig:designator-p value)
+          collect (list key (renewed-value value))))
+
+(defun run-copy (designator)
+  "The copy of the object DESIGNATOR, or of the designator a rule made that
+DESIGNATOR is a copy of, for the run of the task tree running in this thread:
+made at its first use in the run, the same at every later use.  Outside a
+run, a new copy each time."
+  (let* ((original (gethash designator *copy-originals* designator))
+         (tree cpl:*task-tree*)
+         (run (and tree (cpl:task-tree-run-count tree)))
+         (entry (gethash original *run-copies*)))
+    (if (and tree entry (eq (first entry) tree) (eql (second entry) run))
+        (cddr entry)
+        (let ((copy (desig:copy-designator original :new-description (renewed-description original))))
+          (setf (gethash copy *copy-originals*) original)
+          (when tree
+            (setf (gethash original *run-copies*) (list* tree run copy)))
+          copy))))
+
+(defun renewed-value (value)
+  "VALUE, a property value, for this run: an object designator by its run's
+copy (`run-copy'), a location designator by a new, unresolved copy of it
+with its designator values renewed, anything else as it is."
+  (typecase value
+    (desig:object-designator (run-copy value))
+    (desig:location-designator
+     (desig:copy-designator value :new-description (renewed-description value)))
+    (t value)))
 
 (defun renewed-designator (designator)
-  "A copy of the action DESIGNATOR, not resolved, whose location designator
-properties are copies too."
-  (desig:copy-designator
-   designator
-   :new-description (loop for (key value) in (desig:properties designator)
-                          when (typep value 'desig:location-designator)
-                            collect (list key (desig:copy-designator value)))))
+  "A copy of the action DESIGNATOR, not resolved, whose designator
+properties are renewed for this run (see `renewed-value')."
+  (desig:copy-designator designator :new-description (renewed-description designator)))
 
 (defun perform-anew (designator)
   "Perform a renewed copy of the action DESIGNATOR (see `renewed-designator'),

@@ -148,9 +148,10 @@ planar distances of the places from their targets is least."
 
 (defun deliver-onto-carrier (?carrier)
   "The code replacement of a delivery that puts its object on ?CARRIER (an
-object designator): a function of the run's delivering designator."
+object designator, the run's copy of it): a function of the run's delivering
+designator."
   (lambda (designator)
-    (exe:generic-perform (carrier-delivery designator ?carrier))))
+    (exe:generic-perform (carrier-delivery designator (run-copy ?carrier)))))
 
 (defun carrier-candidates (top-level-name anchor-path)
   "The transport of the delivery at ANCHOR-PATH and, as a second value, the
