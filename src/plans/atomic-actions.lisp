@@ -15,20 +15,69 @@ cannot park where it stands: back, back and to either side, to either side.")
   "How many more times detecting looks when perception saw nothing: perception
 may miss an object it sees (cram-xform.robot's miss probability).")
 
+(defparameter *carrying-surfaces*
+  (list cram-xform.robot:*sink-counter-top* cram-xform.robot:*kitchen-island-surface*)
+  "The kitchen's surfaces (link names) the robot goes up to with what it holds.")
+
+(defparameter *carrying-clearance* 0.05d0
+  "How far (m) above the highest of `*carrying-surfaces*' the lowest point of
+what the robot holds goes when it lifts it to carry it.")
+
+(defun carrying-torso-height (robot)
+  "The torso height at which what ROBOT holds (and what stands on that) has
+its lowest point `*carrying-clearance*' above the highest of
+`*carrying-surfaces*': the torso's height now when it is that high already,
+never more than the torso's upper limit; NIL when ROBOT holds nothing."
+  (let ((carried (loop for arm in cram-xform.robot:*arms*
+                       for held = (held-object arm robot)
+                       when held
+                         collect held
+                         and append (cram-xform.robot:carried-objects held))))
+    (when carried
+      (let ((torso (btr:joint-state robot cram-xform.robot:*torso-joint*))
+            (lowest (reduce #'min carried :key (lambda (object) (cl-tf:z (btr:aabb object)))))
+            (wanted (+ *carrying-clearance*
+                       (reduce #'max *carrying-surfaces* :key #'cram-xform.robot:surface-top-height))))
+        (min (nth-value 1 (cram-xform.robot:torso-limits))
+             (+ torso (max 0d0 (- wanted lowest))))))))
+
+(defun lift-carried-objects ()
+  "Raise the torso to the `carrying-torso-height' when what the robot holds
+hangs lower.  True when the torso rose; NIL when it need not, or cannot where
+the robot stands."
+  (let* ((robot (plan-robot))
+         (?height (carrying-torso-height robot)))
+    (when (and ?height (> ?height (+ (btr:joint-state robot cram-xform.robot:*torso-joint*) 1d-6)))
+      (handler-case
+          (progn (exe:perform (desig:a motion (type moving-torso) (joint-angle ?height)))
+                 t)
+        (common-fail:manipulation-goal-not-reached () nil)))))
+
 (defun navigate (?location)
   "Drive the base to the pose the location designator ?LOCATION designates.
 When the robot cannot stand there (it would collide), try the location's next
-solution, up to `*navigation-retries*' times; then the navigation failure
-goes up."
+solution, up to `*navigation-retries*' times.  When the last one fails
+because what the robot holds would collide, and that hangs lower than the
+robot carries things over the counters, lift it (see
+`lift-carried-objects') and try as many times again: held low, an object
+that reaches out in front of the base (a tray by its rim) runs into the
+counter at every pose near it.  Then the navigation failure goes up."
   (cpl:with-retry-counters ((pose-retries *navigation-retries*))
     (cpl:with-failure-handling
         ((common-fail:navigation-pose-unreachable (failure)
-           (declare (ignore failure))
            (cpl:do-retry pose-retries
              (let ((next (next-location-solution ?location)))
                (when next
                  (setf ?location next)
-                 (cpl:retry))))))
+                 (cpl:retry))))
+           ;; Only once the poses ran out: the torso is slow, and at most
+           ;; poses an object held in the way is cleared by the next one.
+           (let ((pose (common-fail:failure-pose failure)))
+             (when (and pose
+                        (cram-xform.robot:carried-objects-collide-at-p (plan-robot) pose)
+                        (lift-carried-objects))
+               (cpl:reset-counter pose-retries)
+               (cpl:retry)))))
       (let ((?pose (desig:reference ?location)))
         (exe:perform (desig:a motion (type going) (pose ?pose)))))))
 

@@ -13,6 +13,7 @@
    #:time-account-seconds #:time-account-calls
    ;; atomic-actions.lisp
    #:*navigation-retries* #:*detection-retries* #:*back-off-offsets*
+   #:*carrying-surfaces* #:*carrying-clearance* #:carrying-torso-height #:lift-carried-objects
    #:navigate #:look #:detect #:park-arms #:park-arms-backing-off
    ;; searching.lisp
    #:*search-retries* #:search-for-object

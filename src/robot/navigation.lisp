@@ -22,6 +22,17 @@
               :designator (motion-context-designator (current-motion))
               :description (format nil "The ~a ~s is not a cl-tf pose" what pose))))
 
+(defun carried-objects-collide-at-p (robot base-pose)
+  "True when the objects ROBOT carries (see `carried-objects') would collide
+with the rest of its world were its base at BASE-POSE (in the map, on the
+floor), its joints as they are; ROBOT stays where it stands.  A going motion
+that fails tells no more than that the robot collides there; this tells
+whether what it carries is in the way."
+  (let ((start (btr:pose robot)))
+    (setf (btr:pose robot) base-pose)
+    (unwind-protect (and (carried-object-collisions robot) t)
+      (setf (btr:pose robot) start))))
+
 (defun move-base (pose)
   "Put the projected robot's base at POSE (a pose-stamped in the map or in a
 frame of the robot, or a pose in the map), flattened onto the floor, when the

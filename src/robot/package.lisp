@@ -65,6 +65,8 @@
    #:move-environment-joint
    ;; robot-collisions.lisp
    #:carried-objects #:robot-world-collisions
+   ;; navigation.lisp
+   #:carried-objects-collide-at-p
    ;; ptu.lisp
    #:head-angles
    ;; perception.lisp

@@ -56,6 +56,69 @@
         (is (typep failure 'common-fail:navigation-pose-unreachable))
         (is (cl-tf:v= (cl-tf:origin *robot-start*) (cl-tf:origin (btr:pose (the-robot))) 1d-9))))))
 
+(defun hold-tray-low ()
+  "Make the robot hold the tray of the :tray world by its rim in its parked
+right gripper, the torso all the way down; returns the tray."
+  (let ((robot (the-robot))
+        (tray (world-object :tray-1)))
+    (setf (btr:joint-state robot cram-xform.robot:*torso-joint*) 0d0)
+    (setf (btr:pose tray)
+          (cl-tf:transform->pose
+           (cl-tf:transform* (cl-tf:pose->transform (cram-xform.robot:tool-frame-pose robot :right))
+                             (cl-tf:transform-inv
+                              (cl-tf:pose->transform (cram-xform.robot:grasp-pose :tray :rim))))))
+    (cram-xform.robot:hold-object robot :right tray :type :tray :grasp :rim)
+    tray))
+
+(defun lowest-point (object)
+  "The height of the lowest point of the world OBJECT."
+  (cl-tf:z (btr:aabb object)))
+
+(test a-tray-held-low-is-lifted-when-it-keeps-the-robot-from-the-island
+  ;; Parked with the torso down, the tray held by its rim reaches out in
+  ;; front of the base below the island's top: at every pose from which the
+  ;; robot could put it down there, the tray is in the island.
+  (with-plan-world (:tray)
+    (let ((tray (hold-tray-low))
+          (?goal (base-pose-at -0.2d0 1.7d0 pi)))
+      (unwind-protect
+           (progn
+             (is (pp-plans:arms-parked-p))
+             (is (< (lowest-point tray) (island-height)))
+             (with-plan-run (value tree failure)
+                 (exe:perform (desig:an action (type navigating) (location (desig:a location (pose ?goal)))))
+               (is (null failure))
+               (is-true (cl-tf:v= (cl-tf:origin ?goal) (cl-tf:origin (btr:pose (the-robot))) 1d-9))
+               (is (= 1 (length (find-nodes tree :moving-torso :status :succeeded))))
+               (is (>= (lowest-point tray) (+ (island-height) pp-plans:*carrying-clearance* -1d-6)))))
+        (cram-xform.robot:release-object (the-robot) :right)))))
+
+(test navigating-lifts-nothing-when-what-is-held-is-not-in-the-way
+  ;; Backed into the island the base itself collides, the tray held out
+  ;; away from it: lifting the tray would not help.
+  (with-plan-world (:tray)
+    (let ((?inside-the-island (base-pose-at -0.45d0 1.7d0)))
+      (hold-tray-low)
+      (unwind-protect
+           (with-plan-run (value tree failure)
+               (exe:perform (desig:an action (type navigating)
+                                      (location (desig:a location (pose ?inside-the-island)))))
+             (is (typep failure 'common-fail:navigation-pose-unreachable))
+             (is (null (find-nodes tree :moving-torso)))
+             (is (= 0d0 (btr:joint-state (the-robot) cram-xform.robot:*torso-joint*))))
+        (cram-xform.robot:release-object (the-robot) :right)))))
+
+(test the-carrying-torso-height-clears-the-counters-and-is-nil-for-empty-grippers
+  (with-plan-world (:tray)
+    (is (null (pp-plans:carrying-torso-height (the-robot))))
+    (let ((tray (hold-tray-low)))
+      (unwind-protect
+           (let ((height (pp-plans:carrying-torso-height (the-robot)))
+                 (wanted (+ (max (sink-height) (island-height)) pp-plans:*carrying-clearance*)))
+             (is (< 0d0 height (nth-value 1 (cram-xform.robot:torso-limits))))
+             (is (< (abs (- (+ (lowest-point tray) height) wanted)) 1d-6)))
+        (cram-xform.robot:release-object (the-robot) :right)))))
+
 (test looking-and-detecting-find-the-cup-on-the-counter
   (with-plan-world (:counter)
     (let ((?cup-place (cl-tf:make-pose-stamped "map" 0d0 (cl-tf:make-3d-vector 1.4d0 0.9d0 0.9d0)

@@ -51,3 +51,17 @@
       (is (null (robot:robot-world-collisions robot)))
       (signals common-fail:navigation-pose-unreachable (go-to 0.6d0 0.3d0))
       (is (cl-tf:pose= (base-pose 0.3d0 0.5d0) (btr:pose robot) 1d-9 1d-9)))))
+
+(test whether-what-the-robot-carries-is-in-the-way-at-a-pose
+  (with-projection (world :robot-pose (base-pose 0.3d0 0.5d0))
+    (let* ((robot robot:*projected-robot*)
+           (box (btr:add-object world :box 'long-box
+                                (cl-tf:make-pose (cl-tf:v+ (cl-tf:origin (robot:tool-frame-pose robot :right))
+                                                           (cl-tf:make-3d-vector 0.25d0 0d0 0d0))
+                                                 (cl-tf:make-identity-rotation))
+                                :size '(0.6d0 0.05d0 0.1d0) :mass 0.2d0)))
+      (is (not (robot:carried-objects-collide-at-p robot (base-pose 0.6d0 0.3d0))))
+      (robot:hold-object robot :right box)
+      (is (robot:carried-objects-collide-at-p robot (base-pose 0.6d0 0.3d0)))
+      (is (not (robot:carried-objects-collide-at-p robot (base-pose 0.3d0 0.5d0))))
+      (is (cl-tf:pose= (base-pose 0.3d0 0.5d0) (btr:pose robot) 1d-9 1d-9)))))
