@@ -24,9 +24,10 @@ an arm that cannot park stays where it is."
 (?ARM when given) reaches it, pick it up with the first free arm and grasp
 (?GRASP when given) that reach it from there, and park the arms.  When the
 arms cannot pick it up from a base pose, or the robot cannot stand there,
-try the next base pose, up to `*fetch-retries*' times; then fail with
-object-unfetchable.  Fails with object-nowhere-to-be-found when searching
-does.  Returns ?OBJECT, now resolved and held."
+try the next base pose (newly sampled when the sampled ones ran out), up
+to `*fetch-retries*' times; then fail with object-unfetchable.  Fails with
+object-nowhere-to-be-found when searching does.  Returns ?OBJECT, now
+resolved and held."
   (let* ((?found (exe:perform (desig:an action (type searching)
                                         (object ?object) (location ?location))))
          (object (object-world-object ?found))
@@ -42,15 +43,15 @@ does.  Returns ?OBJECT, now resolved and held."
             (((or common-fail:manipulation-failure common-fail:navigation-failure
                   common-fail:designator-error)
               (failure)
-              ;; A designator error: no base pose reaches the object at all.
-              (unless (typep failure 'common-fail:designator-error)
-                (cpl:do-retry base-pose-retries
-                  (when (typep failure 'common-fail:manipulation-failure)
-                    (recover-arms arms))
-                  (let ((next (next-location-solution ?reach-location)))
-                    (when next
-                      (setf ?reach-location next)
-                      (cpl:retry)))))
+              ;; The base poses are sampled: when the sampled ones ran out
+              ;; (the validator, which checks the whole pick-up, rejected
+              ;; them all), newly sampled ones may still reach the object.
+              (cpl:do-retry base-pose-retries
+                (when (typep failure 'common-fail:manipulation-failure)
+                  (recover-arms arms))
+                (setf ?reach-location (or (next-location-solution ?reach-location)
+                                          (desig:copy-designator ?reach-location)))
+                (cpl:retry))
               (cpl:fail 'common-fail:object-unfetchable
                         :object ?object
                         :description (format nil "Fetching ~a failed at every base pose it tried (last: ~a)"

@@ -10,9 +10,11 @@
 ;;; - reachable-for: some arm reaches the target, without collisions, the
 ;;;   torso free to move.  An object target (or a location with an object to
 ;;;   put there) is reached at one of its type's grasps, an arm holding the
-;;;   object or else the free arms trying; any other target is reached with
-;;;   the tool level, pointing from the base at it.  (arm ?arm) and
-;;;   (grasp ?grasp) restrict the arms and grasps tried.
+;;;   object or else the free arms trying; an object to pick up is reached
+;;;   through the whole pre-grasp, grasp and lift sequence of a grasp, as
+;;;   picking it up moves.  Any other target is reached with the tool
+;;;   level, pointing from the base at it.  (arm ?arm) and (grasp ?grasp)
+;;;   restrict the arms and grasps tried.
 ;;; - visible-for: the head can turn to the target and the camera then sees
 ;;;   it: at least `*perception-visibility-threshold*' of the target object's
 ;;;   pixels, or for a location, nothing in front of its point.
@@ -85,27 +87,46 @@ the grasp poses of TYPE, when it has grasps, else the level tool pose."
         (mapcar (lambda (name) (object-relative->map target (grasp-pose type name))) grasps)
         (list (facing-tool-pose base-pose target)))))
 
+(defun picking-up-grasps (robot designator object type)
+  "The grasps by which an arm must be able to pick up OBJECT, of TYPE, from
+the base poses of DESIGNATOR: its (grasp ...), else all of TYPE's.  NIL
+unless DESIGNATOR reaches for an (object ...) alone, which ROBOT does not
+hold, of a type with grasps."
+  (and type
+       (null (desig:desig-prop-value designator :location))
+       (not (and object (rassoc object (held-objects robot))))
+       (let ((grasp (desig:desig-prop-value designator :grasp)))
+         (if grasp (list grasp) (object-type-grasps type)))))
+
 (defun reachable-for-validator (designator pose)
   "Accept a base POSE of a (reachable-for ...) DESIGNATOR from which an arm
-reaches its target without collisions; reject it otherwise."
+reaches its target without collisions; reject it otherwise.  An object to
+be picked up is reached when an arm goes through the whole pre-grasp, grasp
+and lift sequence of one of its grasps (see `grasp-configurations'), as
+picking it up will."
   (let ((robot (validator-robot))
         (target (and (desig:desig-prop-value designator :reachable-for) (base-pose-target designator))))
     (if (not (and robot target))
         :unknown
         (let* ((object-value (desig:desig-prop-value designator :object))
                (object (and object-value (designator-world-object object-value)))
-               (goals (reaching-goals designator pose target
-                                      (and object-value (designator-object-type object-value))))
+               (type (and object-value (designator-object-type object-value)))
+               (grasps (picking-up-grasps robot designator object type))
+               (goals (unless grasps (reaching-goals designator pose target type)))
                (arms (reaching-arms robot designator object)))
           (call-with-robot-at
            robot pose
            (lambda ()
              (if (loop for arm in arms
-                       thereis (loop for goal in goals
-                                     thereis (reachable-p robot arm goal
-                                                          :torso :search
-                                                          :allowed-collisions
-                                                          (and object (gripper-allowed-collisions arm object)))))
+                       thereis (if grasps
+                                   (loop for grasp in grasps
+                                         thereis (grasp-configurations robot arm type grasp target
+                                                                       :object object :torso :search))
+                                   (loop for goal in goals
+                                         thereis (reachable-p robot arm goal
+                                                              :torso :search
+                                                              :allowed-collisions
+                                                              (and object (gripper-allowed-collisions arm object))))))
                  :accept
                  :reject)))))))
 

@@ -55,6 +55,26 @@
                          (desig:a location (reachable-for pr2) (location (desig:a location (pose ?place))))
                          (base-pose 0.75d0 0.3d0))))))))
 
+(test reachable-for-an-object-to-pick-up-needs-the-whole-grasp-sequence
+  (with-projection (world :robot-pose (base-pose 0d0 0.5d0) :seed 11)
+    (let* ((cup (robot:spawn-object :cup :cup (counter-pose :cup 1.4d0 0.45d0)))
+           (?cup (desig:an object (type cup) (name cup)))
+           (robot robot:*projected-robot*)
+           (at-the-edge (base-pose 0.45d0 0.25d0)))
+      (setf (btr:pose robot) at-the-edge)
+      ;; From the edge of its reach an arm gets to the cup's front grasp pose,
+      ;; the torso searched, but at no grasp through the pre-grasp, the grasp
+      ;; and the lift, as picking it up moves.
+      (is (reaches-p robot cup :cup))
+      (is (notany (lambda (arm)
+                    (some (lambda (grasp)
+                            (robot:grasp-configurations robot arm :cup grasp (btr:pose cup)
+                                                        :object cup :torso :search))
+                          (robot:object-type-grasps :cup)))
+                  robot:*arms*))
+      (is (eq :reject (robot:reachable-for-validator
+                       (desig:a location (reachable-for pr2) (object ?cup)) at-the-edge))))))
+
 (test visible-for-poses-see-the-object
   (with-projection (world :robot-pose (base-pose 0d0 0.5d0) :seed 12)
     (let* ((cup (robot:spawn-object :cup :cup (counter-pose :cup 1.4d0 0.45d0)))
