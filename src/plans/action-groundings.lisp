@@ -11,6 +11,7 @@
 ;;;   searching        (object ?object) (location ?location)     search-for-object
 ;;;   parking-arms     [(arms (:left :right))]                   park-arms
 ;;;   picking-up       (object ?object) (arm ?arm) (grasp ?grasp)  pick-up
+;;;                    [(configurations ?configurations)]
 ;;;   placing          (object ?object) (target ?location) [(arm ?arm)]  place
 ;;;   fetching         (object ?object) (location ?location) [(arm ?arm)] [(grasp ?grasp)]
 ;;;                                                              fetch
@@ -25,7 +26,9 @@
 ;;;
 ;;; ?object is an object designator, ?location a location designator, ?arm
 ;;; :left or :right, ?grasp a grasp of the object's type (:front, :top ...),
-;;; ?container a container designator (see containers.lisp).
+;;; ?container a container designator (see containers.lisp), ?configurations
+;;; the joint states a check found for the pre-grasp, grasp and lift (see
+;;; feasible-grasp).
 
 (prolog:def-fact-group pick-and-place-actions (desig:action-grounding)
 
@@ -52,11 +55,13 @@
     (once (or (desig:desig-prop ?designator (:arms ?arms))
               (equal ?arms nil))))
 
-  (prolog:<- (desig:action-grounding ?designator (pick-up ?object ?arm ?grasp))
+  (prolog:<- (desig:action-grounding ?designator (pick-up ?object ?arm ?grasp ?configurations))
     (desig:desig-prop ?designator (:type :picking-up))
     (desig:desig-prop ?designator (:object ?object))
     (desig:desig-prop ?designator (:arm ?arm))
-    (desig:desig-prop ?designator (:grasp ?grasp)))
+    (desig:desig-prop ?designator (:grasp ?grasp))
+    (once (or (desig:desig-prop ?designator (:configurations ?configurations))
+              (equal ?configurations nil))))
 
   (prolog:<- (desig:action-grounding ?designator (place ?object ?target ?arm))
     (desig:desig-prop ?designator (:type :placing))

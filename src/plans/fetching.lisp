@@ -57,11 +57,12 @@ resolved and held."
                         :description (format nil "Fetching ~a failed at every base pose it tried (last: ~a)"
                                              ?object (common-fail:error-description failure)))))
           (exe:perform (desig:an action (type navigating) (location ?reach-location)))
-          (multiple-value-bind (?chosen-arm ?chosen-grasp)
+          (multiple-value-bind (?chosen-arm ?chosen-grasp ?configurations)
               (feasible-grasp (plan-robot) object arms (and ?grasp (list ?grasp)))
             (unless ?chosen-arm
               (unreachable-here ?found object arms))
             (exe:perform (desig:an action (type picking-up)
-                                   (object ?found) (arm ?chosen-arm) (grasp ?chosen-grasp)))))))
+                                   (object ?found) (arm ?chosen-arm) (grasp ?chosen-grasp)
+                                   (configurations ?configurations)))))))
     (park-arms-backing-off)
     ?object))

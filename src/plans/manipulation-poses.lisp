@@ -63,19 +63,22 @@ opening plus `*pre-grasp-opening-margin*', at most fully open."
   "The first of GRASPS (by default the grasps of OBJECT's type, side grasps
 before the top one) and of ARMS with which ROBOT, standing where it stands, its gripper opened for the
 grasp, reaches OBJECT (a world item) through the pre-grasp, grasp and lift
-poses free of collisions, as two values
-(arm grasp); NIL when none does."
+poses free of collisions, as three values (arm grasp configurations), the
+configurations being the joint states found for the three poses (see
+`cram-xform.robot:grasp-configurations'); NIL when none does."
   (let* ((type (btr:item-type object))
          (grasps (or grasps (cram-xform.robot:object-type-grasps type)))
          (pose (btr:pose object)))
-    (dolist (grasp grasps (values nil nil))
+    (dolist (grasp grasps (values nil nil nil))
       (dolist (arm arms)
-        (when (cram-xform.robot:with-joint-states
-                  (robot (list (cons (cram-xform.robot:gripper-joint arm)
-                                     (pre-grasp-opening type grasp))))
-                (cram-xform.robot:grasp-configurations robot arm type grasp pose
-                                                       :object object :torso :search))
-          (return-from feasible-grasp (values arm grasp)))))))
+        (let ((configurations
+                (cram-xform.robot:with-joint-states
+                    (robot (list (cons (cram-xform.robot:gripper-joint arm)
+                                       (pre-grasp-opening type grasp))))
+                  (cram-xform.robot:grasp-configurations robot arm type grasp pose
+                                                         :object object :torso :search))))
+          (when configurations
+            (return-from feasible-grasp (values arm grasp configurations))))))))
 
 (defun held-grasp (robot arm object)
   "The grasp of OBJECT's type by which ROBOT's ARM holds OBJECT: the one whose
@@ -114,17 +117,16 @@ first that ARM reaches free of collisions; NIL when neither is."
   "The tool pose in the map that lifts OBJECT, held in ROBOT's ARM gripper at
 GRASP-POSE, by the highest of `*lift-heights*' at which ARM reaches free of
 collisions and OBJECT touches nothing but the robot (under a fridge shelf
-there is little room above a tall box); the lowest when none is."
+there is little room above a tall box); the lowest when none is.  The second
+value is the joint states found reaching it, NIL for the lowest."
   (let ((allowed (cram-xform.robot:gripper-allowed-collisions arm object)))
-    (pose-in-map
-     (cram-xform.robot:lifted
-      grasp-pose
-      (or (find-if (lambda (height)
-                     (let ((solution (cram-xform.robot:reachable-p
-                                      robot arm (cram-xform.robot:lifted grasp-pose height)
-                                      :allowed-collisions allowed)))
-                       (and solution
-                            (cram-xform.robot:with-joint-states (robot solution)
-                              (null (cram-xform.robot:robot-world-collisions robot))))))
-                   *lift-heights*)
-          (car (last *lift-heights*)))))))
+    (dolist (height *lift-heights*
+                    (values (pose-in-map (cram-xform.robot:lifted grasp-pose (car (last *lift-heights*))))
+                            nil))
+      (let ((solution (cram-xform.robot:reachable-p
+                       robot arm (cram-xform.robot:lifted grasp-pose height)
+                       :allowed-collisions allowed)))
+        (when (and solution
+                   (cram-xform.robot:with-joint-states (robot solution)
+                     (null (cram-xform.robot:robot-world-collisions robot))))
+          (return (values (pose-in-map (cram-xform.robot:lifted grasp-pose height)) solution)))))))

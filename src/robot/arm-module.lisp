@@ -5,7 +5,11 @@
 ;;; moving-tcp solves IK for each goal (the torso may move: the first arm's
 ;;; solve searches the torso's range, the second keeps the height found, or
 ;;; the other way round), checks the resulting configuration for collisions
-;;; and sets the joints; the objects the grippers hold move with them.  The
+;;; and sets the joints; the objects the grippers hold move with them.  A
+;;; goal may come with the configuration a check found for it (the joint
+;;; states of `reachable-p' or `grasp-configurations'): the solve then starts
+;;; there, at its torso height, so that the motion finds what the check found
+;;; instead of searching again from another random start.  The
 ;;; collision mode says what the robot and the objects it carries may touch:
 ;;; :avoid-all nothing, :allow-hand the moving grippers may touch the
 ;;; collision object (any item when none is given), and that object, when
@@ -37,10 +41,26 @@ MODE with the collision OBJECT (a name or NIL: every item of ROBOT's world)."
                        append (gripper-allowed-collisions arm name)))
     (:allow-all '((t t)))))
 
-(defun solve-arm-goals (robot goals mode object)
+(defun reach-arm-goal (robot arm goal torso allowed-collisions configuration)
+  "Joint states (with the torso joint) of ROBOT's ARM at GOAL, as
+`reachable-p' finds them with TORSO and ALLOWED-COLLISIONS; with
+CONFIGURATION (joint states a check found for GOAL), first from it, at its
+torso height unless TORSO is already a height, so that the motion does what
+the check found possible."
+  (let ((checked-torso (cdr (assoc *torso-joint* configuration :test #'string=))))
+    (or (and configuration
+             (reachable-p robot arm goal :seed configuration
+                                         :torso (if (and (eq torso :search) checked-torso) checked-torso torso)
+                                         :allowed-collisions allowed-collisions
+                                         :attempts 1))
+        (reachable-p robot arm goal :torso torso :allowed-collisions allowed-collisions))))
+
+(defun solve-arm-goals (robot goals mode object &optional configurations)
   "Joint states reaching every (arm . goal-pose) of GOALS (poses in the map)
 for the btr ROBOT, free of collisions as MODE and OBJECT allow: an alist of
-the arms' joints and the torso joint, or NIL and the last arm's failure reason."
+the arms' joints and the torso joint, or NIL and the last arm's failure reason.
+CONFIGURATIONS maps arms to the joint states a check found for their goals,
+for their solves to start from (see `reach-arm-goal')."
   (let ((last-reason nil))
     (flet ((solve-in-order (ordered)
              (let ((torso :search)
@@ -48,8 +68,9 @@ the arms' joints and the torso joint, or NIL and the last arm's failure reason."
                (dolist (entry ordered (append states (list (cons *torso-joint* torso))))
                  (destructuring-bind (arm . goal) entry
                    (multiple-value-bind (solution reason)
-                       (reachable-p robot arm goal :torso torso
-                                                   :allowed-collisions (arm-allowed-collisions robot arm mode object))
+                       (reach-arm-goal robot arm goal torso
+                                       (arm-allowed-collisions robot arm mode object)
+                                       (cdr (assoc arm configurations)))
                      (unless solution
                        (setf last-reason reason)
                        (return nil))
@@ -89,12 +110,15 @@ the current motion with a record of the tools' start poses, GOAL-PROPERTIES
              (append start-properties goal-properties
                      (list :torso-start torso-start :torso-goal torso-goal))))))
 
-(defun move-tcp (left-pose right-pose collision-mode collision-object)
+(defun move-tcp (left-pose right-pose collision-mode collision-object
+                 &optional left-configuration right-configuration)
   "Move the projected robot's left tool frame to LEFT-POSE and its right one to
 RIGHT-POSE (either may be NIL; poses as `ik' takes them), through IK with
 collision checks in COLLISION-MODE (:avoid-all, :allow-hand or :allow-all)
 with COLLISION-OBJECT; fails with ik-failure when no collision-free
-configuration reaches them."
+configuration reaches them.  LEFT-CONFIGURATION and RIGHT-CONFIGURATION,
+when given, are the joint states (an alist with the torso joint) a check
+found reaching the arm's pose: its IK starts there."
   (let* ((robot (projected-robot))
          (designator (motion-context-designator (current-motion)))
          (goals (loop for arm in *arms*
@@ -115,7 +139,10 @@ configuration reaches them."
                 :description (format nil "The collision mode ~s is none of ~{~(~s~)~^, ~}"
                                      collision-mode *collision-modes*)))
     (multiple-value-bind (solution reason)
-        (solve-arm-goals robot goals collision-mode (collision-object-name collision-object))
+        (solve-arm-goals robot goals collision-mode (collision-object-name collision-object)
+                         (loop for arm in *arms*
+                               for configuration in (list left-configuration right-configuration)
+                               when configuration collect (cons arm configuration)))
       (unless solution
         (motion-failed 'common-fail:ik-failure
                        :properties goal-properties

@@ -24,7 +24,11 @@
 ;;;     or (:left :right).
 ;;;   (a motion (type moving-tcp) [(left-pose ?pose)] [(right-pose ?pose)]
 ;;;             [(collision-mode avoid-all|allow-hand|allow-all)]
-;;;             [(collision-object ?object)])                   (move-tcp ...)
+;;;             [(collision-object ?object)]
+;;;             [(left-configuration ?states)] [(right-configuration ?states)])
+;;;                                                            (move-tcp ...)
+;;;     ?states: the joint states (an alist with the torso joint) a check
+;;;     found reaching the arm's pose; the motion's IK starts from them.
 ;;;   (a motion (type moving-arm-joints) [(left-joint-states ?states)]
 ;;;             [(right-joint-states ?states)])                (move-arm-joints ...)
 ;;;     ?states: an alist (joint-name . value), the seven values from the
@@ -64,7 +68,8 @@
               (equal ?width nil))))
 
   (prolog:<- (desig:motion-grounding ?designator (move-tcp ?left-pose ?right-pose
-                                                           ?collision-mode ?collision-object))
+                                                           ?collision-mode ?collision-object
+                                                           ?left-configuration ?right-configuration))
     (desig-prop ?designator (:type :moving-tcp))
     (once (or (desig-prop ?designator (:left-pose ?left-pose))
               (equal ?left-pose nil)))
@@ -73,7 +78,11 @@
     (once (or (desig-prop ?designator (:collision-mode ?collision-mode))
               (equal ?collision-mode :avoid-all)))
     (once (or (desig-prop ?designator (:collision-object ?collision-object))
-              (equal ?collision-object nil))))
+              (equal ?collision-object nil)))
+    (once (or (desig-prop ?designator (:left-configuration ?left-configuration))
+              (equal ?left-configuration nil)))
+    (once (or (desig-prop ?designator (:right-configuration ?right-configuration))
+              (equal ?right-configuration nil))))
 
   (prolog:<- (desig:motion-grounding ?designator (move-arm-joints ?left-states ?right-states))
     (desig-prop ?designator (:type :moving-arm-joints))

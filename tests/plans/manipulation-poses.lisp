@@ -35,6 +35,24 @@
                                               (cl-tf:make-identity-rotation)))
       (is (null (pp-plans:feasible-grasp robot (world-object :cup-1) '(:right :left)))))))
 
+(test a-feasible-grasp-comes-with-the-configurations-it-was-found-with
+  (with-plan-world (:counter)
+    (let ((robot (the-robot))
+          (cup (world-object :cup-1)))
+      (setf (btr:pose robot) (cl-tf:make-pose (cl-tf:make-3d-vector 0.75d0 0.9d0 0d0)
+                                              (cl-tf:make-identity-rotation)))
+      (multiple-value-bind (arm grasp configurations) (pp-plans:feasible-grasp robot cup '(:right))
+        (is (eq :right arm))
+        (is (= 3 (length configurations)))
+        ;; They put the tool at the pre-grasp, grasp and lift poses, for the
+        ;; picking-up motions to start from.
+        (loop for configuration in configurations
+              for pose in (cram-xform.robot:grasp-poses :cup grasp (btr:pose cup))
+              do (is (< (cl-tf:v-dist (cl-tf:origin pose)
+                                      (cl-tf:origin (cram-xform.robot:tool-frame-pose
+                                                     robot arm :joint-positions configuration)))
+                        1d-3)))))))
+
 (test the-held-grasp-is-read-off-how-the-gripper-holds-the-object
   (with-plan-world (:counter)
     (let* ((robot (the-robot))

@@ -28,6 +28,23 @@
         (is (cl-tf:pose= ?left (robot:motion-record-property record :left-goal-pose) 1d-9 1d-9))
         (is (cl-tf:pose= ?right (robot:motion-record-property record :right-goal-pose) 1d-9 1d-9))))))
 
+(test moving-tcp-starts-from-the-configuration-a-check-found
+  (with-projection (world :robot-pose (base-pose 0.75d0 0.6d0) :seed 21)
+    (let* ((robot robot:*projected-robot*)
+           (?goal *above-the-counter*)
+           ;; Found from another start than the arm's own: another elbow than
+           ;; a solve from the parked arm finds.
+           (?checked (loop repeat 10
+                           thereis (robot:reachable-p robot :right ?goal
+                                                      :seed (robot::random-arm-seed :right)
+                                                      :torso :search))))
+      (is-true ?checked)
+      (exe:perform (desig:a motion (type moving-tcp) (right-pose ?goal) (right-configuration ?checked)))
+      (is (< (cl-tf:pose-distance ?goal (robot:tool-frame-pose robot :right)) 1d-3))
+      (loop for (joint . value) in ?checked
+            do (is (< (abs (- value (btr:joint-state robot joint))) 1d-6)
+                   "~a is at ~,4f, not at ~,4f as the check found" joint (btr:joint-state robot joint) value)))))
+
 (test moving-tcp-to-an-unreachable-pose-signals-ik-failure
   (with-projection (world :robot-pose (base-pose 0.75d0 0.6d0))
     (let ((?far (cl-tf:make-pose (cl-tf:make-3d-vector 2.5d0 0.5d0 0.9d0) (cl-tf:make-identity-rotation)))
