@@ -16,7 +16,7 @@
    #:*carrying-surfaces* #:*carrying-clearance* #:carrying-torso-height #:lift-carried-objects
    #:navigate #:look #:detect #:park-arms #:park-arms-backing-off
    ;; searching.lisp
-   #:*search-retries* #:search-for-object
+   #:*search-retries* #:*search-place-candidates* #:next-search-location #:search-for-object
    ;; manipulation-poses.lisp
    #:pose-in-map #:held-object-offset #:placing-tool-poses #:*pre-grasp-opening-margin*
    #:pre-grasp-opening #:feasible-grasp #:held-grasp #:turned-half-round #:*lift-heights* #:clear-lift-pose
