@@ -171,30 +171,8 @@ Parts without ?symbols are shared."
                         (let ((fresh (fresh-variable machine pattern)))
                           (push (cons fresh pattern) (variable-map-pairs map))
                           fresh)))
-                   ((consp pattern) (walk-list pattern))
-                   (t pattern)))
-           (walk-list (list)
-             ;; Along the list in a loop, into its elements recursively.
-             (let ((new-elements '())
-                   (changed nil)
-                   (cell list))
-               (loop
-                 (let* ((element (car cell))
-                        (new-element (walk element)))
-                   (unless (eq new-element element)
-                     (setf changed t))
-                   (push new-element new-elements))
-                 (let ((rest (cdr cell)))
-                   (if (and (consp rest) (not (lazy-tail-p rest)))
-                       (setf cell rest)
-                       (let ((new-rest (if (lazy-tail-p rest) rest (walk rest))))
-                         (unless (eq new-rest rest)
-                           (setf changed t))
-                         (return (if changed
-                                     (let ((result new-rest))
-                                       (dolist (element new-elements result)
-                                         (setf result (cons element result))))
-                                     list)))))))))
+                   ((consp pattern) (map-pattern-spine #'walk pattern))
+                   (t pattern))))
     (walk pattern)))
 
 ;;; The standard order of terms, for setof and sorting: unbound variables

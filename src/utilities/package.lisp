@@ -11,4 +11,5 @@
    #:lazy-elt #:lazy-skip #:lazy-fold #:lazy-dolist
    ;; pattern variables and binding sets
    #:is-var #:is-unnamed-var #:var-value #:substitute-vars #:add-bdg #:vars-in
+   #:map-pattern-spine
    #:is-bound #:is-ground #:with-vars-bound #:with-vars-strictly-bound))
