@@ -206,30 +206,27 @@ when called from a running query's goals."
             (setf *last-index-lookup* (list query tree index)))
           index))))
 
-(defun index-bucket (table key)
-  "The nodes of KEY in TABLE, a vector (possibly empty)."
-  (or (gethash key table) #()))
+(defun indexed-tasks (tree table key)
+  "The nodes of KEY in the table of TREE's index that TABLE (an accessor of
+the index) reads, a vector (possibly empty) the caller must not change."
+  (let ((index (query-task-tree-index tree)))
+    (sb-thread:with-mutex ((task-tree-index-lock index))
+      (or (gethash key (funcall table index)) #()))))
 
 (defun tasks-of-type (tree type)
   "The nodes of TREE that performed an action (or motion) of TYPE, in tree
 order, as a vector the caller must not change."
-  (let ((index (query-task-tree-index tree)))
-    (sb-thread:with-mutex ((task-tree-index-lock index))
-      (index-bucket (task-tree-index-by-type index) type))))
+  (indexed-tasks tree #'task-tree-index-by-type type))
 
 (defun tasks-with-location (tree type location-description)
   "The nodes of TREE that performed an action of TYPE with a location of
 LOCATION-DESCRIPTION, in tree order, as a vector the caller must not change."
-  (let ((index (query-task-tree-index tree)))
-    (sb-thread:with-mutex ((task-tree-index-lock index))
-      (index-bucket (task-tree-index-by-location index) (cons type location-description)))))
+  (indexed-tasks tree #'task-tree-index-by-location (cons type location-description)))
 
 (defun tasks-with-object (tree type object-description)
   "The nodes of TREE that performed an action of TYPE on an object of
 OBJECT-DESCRIPTION, in tree order, as a vector the caller must not change."
-  (let ((index (query-task-tree-index tree)))
-    (sb-thread:with-mutex ((task-tree-index-lock index))
-      (index-bucket (task-tree-index-by-object index) (cons type object-description)))))
+  (indexed-tasks tree #'task-tree-index-by-object (cons type object-description)))
 
 ;;; Paths.
 
