@@ -28,11 +28,7 @@ what the robot holds goes when it lifts it to carry it.")
 its lowest point `*carrying-clearance*' above the highest of
 `*carrying-surfaces*': the torso's height now when it is that high already,
 never more than the torso's upper limit; NIL when ROBOT holds nothing."
-  (let ((carried (loop for arm in cram-xform.robot:*arms*
-                       for held = (held-object arm robot)
-                       when held
-                         collect held
-                         and append (cram-xform.robot:carried-objects held))))
+  (let ((carried (cram-xform.robot:carried-objects robot)))
     (when carried
       (let ((torso (btr:joint-state robot cram-xform.robot:*torso-joint*))
             (lowest (reduce #'min carried :key (lambda (object) (cl-tf:z (btr:aabb object)))))
