@@ -37,14 +37,18 @@
       (exe:perform (desig:a motion (type going) (pose ?goal)))
       (is (cl-tf:pose= (base-pose 0.5d0 0.5d0 0.5d0) (btr:pose robot:*projected-robot*) 1d-9 1d-9)))))
 
+(defun long-box-before-the-right-gripper (world robot)
+  "A 0.6 m long box in WORLD, reaching out 0.55 m before ROBOT's right tool frame."
+  (btr:add-object world :box 'long-box
+                  (cl-tf:make-pose (cl-tf:v+ (cl-tf:origin (robot:tool-frame-pose robot :right))
+                                             (cl-tf:make-3d-vector 0.25d0 0d0 0d0))
+                                   (cl-tf:make-identity-rotation))
+                  :size '(0.6d0 0.05d0 0.1d0) :mass 0.2d0))
+
 (test what-the-robot-carries-must-fit-too
   (with-projection (world :robot-pose (base-pose 0.3d0 0.5d0))
     (let* ((robot robot:*projected-robot*)
-           (box (btr:add-object world :box 'long-box
-                                (cl-tf:make-pose (cl-tf:v+ (cl-tf:origin (robot:tool-frame-pose robot :right))
-                                                           (cl-tf:make-3d-vector 0.25d0 0d0 0d0))
-                                                 (cl-tf:make-identity-rotation))
-                                :size '(0.6d0 0.05d0 0.1d0) :mass 0.2d0)))
+           (box (long-box-before-the-right-gripper world robot)))
       (robot:hold-object robot :right box)
       ;; The base alone fits at x 0.6; the long box held out before it
       ;; would reach into the counter.
@@ -55,11 +59,7 @@
 (test whether-what-the-robot-carries-is-in-the-way-at-a-pose
   (with-projection (world :robot-pose (base-pose 0.3d0 0.5d0))
     (let* ((robot robot:*projected-robot*)
-           (box (btr:add-object world :box 'long-box
-                                (cl-tf:make-pose (cl-tf:v+ (cl-tf:origin (robot:tool-frame-pose robot :right))
-                                                           (cl-tf:make-3d-vector 0.25d0 0d0 0d0))
-                                                 (cl-tf:make-identity-rotation))
-                                :size '(0.6d0 0.05d0 0.1d0) :mass 0.2d0)))
+           (box (long-box-before-the-right-gripper world robot)))
       (is (not (robot:carried-objects-collide-at-p robot (base-pose 0.6d0 0.3d0))))
       (robot:hold-object robot :right box)
       (is (robot:carried-objects-collide-at-p robot (base-pose 0.6d0 0.3d0)))
